@@ -1,0 +1,49 @@
+cmake_minimum_required(VERSION 3.20)
+project(elas_soc VERSION 0.1.0 LANGUAGES CXX)
+
+# Verilated C++ inherits these flags: default to an optimised build.
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif()
+
+set(CMAKE_CXX_STANDARD 17)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bin)
+
+option(ELAS_BUILD_TOOLS "Build the OpenCV command-line tools" ON)
+option(ELAS_BUILD_TESTS "Build the Catch2 tests" ON)
+option(ELAS_BUILD_VERIF "Verilate the RTL and build its testbenches" ON)
+
+# Warnings for our own code only (verilated sources get their own flags).
+set(ELAS_WARNINGS -Wall -Wextra)
+
+include(CTest)
+find_package(Threads REQUIRED)
+
+add_subdirectory(host/core)
+
+if(ELAS_BUILD_TESTS)
+  find_package(Catch2 2 REQUIRED)
+  include(Catch)
+  add_library(elas_catch_main STATIC cmake/catch_main.cpp)
+  target_link_libraries(elas_catch_main PUBLIC Catch2::Catch2)
+endif()
+
+if(ELAS_BUILD_TOOLS)
+  find_package(OpenCV REQUIRED COMPONENTS core imgproc imgcodecs)
+  find_package(CLI11 REQUIRED)
+  find_package(fmt REQUIRED)
+  find_package(nlohmann_json 3 REQUIRED)
+  add_subdirectory(host/cli)
+  add_subdirectory(bench)
+endif()
+
+if(ELAS_BUILD_TESTS)
+  add_subdirectory(host/tests)
+endif()
+
+if(ELAS_BUILD_VERIF)
+  find_package(verilator 5.0 REQUIRED HINTS $ENV{VERILATOR_ROOT})
+  add_subdirectory(verif)
+endif()

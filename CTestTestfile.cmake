@@ -1,0 +1,2 @@
+# Lets `ctest` run from the repository root after `make verilate`.
+subdirs("build")

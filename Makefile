@@ -1,0 +1,40 @@
+# elas-soc top-level entry points. See README.md.
+BUILD     ?= build
+JOBS      ?= $(shell nproc)
+CMAKE_GEN ?= $(shell command -v ninja >/dev/null 2>&1 && echo "-G Ninja")
+ALOE      := /usr/share/doc/opencv-doc/examples/data
+DEMO_OUT  := out/demo
+ELAS      := $(BUILD)/bin/elas-soc
+
+.PHONY: all deps configure build verilate test demo synth-estimate lint clean
+
+all: build
+
+deps:
+	@scripts/install-deps.sh
+
+$(BUILD)/CMakeCache.txt:
+	cmake -S . -B $(BUILD) $(CMAKE_GEN) -DCMAKE_BUILD_TYPE=Release
+
+configure: $(BUILD)/CMakeCache.txt
+
+# Host library, tools, benches, tests and the verilated models: one build.
+build: configure
+	cmake --build $(BUILD) -j $(JOBS)
+
+verilate: build
+
+test: deps verilate
+	cd $(BUILD) && ctest --output-on-failure -j $(JOBS)
+
+demo: deps build
+	@scripts/demo.sh $(ELAS) $(DEMO_OUT)
+
+synth-estimate:
+	@scripts/synth-estimate.sh $(BUILD)/synth
+
+lint:
+	@scripts/lint.sh
+
+clean:
+	rm -rf $(BUILD) out

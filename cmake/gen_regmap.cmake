@@ -1,0 +1,15 @@
+# Generates the C++ register-map header from rtl/common/elas_regmap_pkg.sv.
+# Usage: cmake -DIN=<pkg.sv> -DOUT=<header> -P gen_regmap.cmake
+file(STRINGS ${IN} lines REGEX "localparam int unsigned [A-Z0-9_]+ *= *'h[0-9A-Fa-f]+;")
+set(body "")
+foreach(line ${lines})
+  string(REGEX MATCH "localparam int unsigned ([A-Z0-9_]+) *= *'h([0-9A-Fa-f]+);" _ "${line}")
+  string(APPEND body "constexpr std::uint32_t ${CMAKE_MATCH_1} = 0x${CMAKE_MATCH_2}u;\n")
+endforeach()
+set(text "// Generated from rtl/common/elas_regmap_pkg.sv by cmake/gen_regmap.cmake. Do not edit.\n#pragma once\n\n#include <cstdint>\n\nnamespace elas::regmap {\n\n${body}\n}  // namespace elas::regmap\n")
+if(EXISTS ${OUT})
+  file(READ ${OUT} old)
+endif()
+if(NOT "${old}" STREQUAL "${text}")
+  file(WRITE ${OUT} "${text}")
+endif()

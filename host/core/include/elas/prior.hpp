@@ -1,0 +1,51 @@
+// H2 — support set (subsampling, corners) and H4 — exact planes and the
+// prior matrix (SPEC §8). The triangulation itself (H3) is in delaunay.hpp.
+#pragma once
+
+#include <array>
+#include <cstdint>
+#include <vector>
+
+#include "elas/frame.hpp"
+#include "elas/params.hpp"
+#include "elas/records.hpp"
+
+namespace elas {
+
+// Keep record i iff i % k == 0.
+std::vector<SupportPoint> subsample(const std::vector<SupportPoint>& pts, int k);
+// Appends (0,0), (W-1,0), (0,H-1), (W-1,H-1) with the disparity of the
+// nearest point (squared distance, ties: first in order). No points: no corners.
+void add_corners(std::vector<SupportPoint>& pts, int width, int height);
+
+// Indices into a point list.
+using Triangle = std::array<int, 3>;
+
+// d = (A x + B y + C) / Den, Den > 0; valid=false when Den = 0.
+struct Plane {
+  std::int64_t a = 0, b = 0, c = 0, den = 0;
+  bool valid = false;
+};
+Plane fit_plane(const SupportPoint& p0, const SupportPoint& p1, const SupportPoint& p2);
+// -0.7 < A/Den < 7/17 by default (exact).
+bool plane_slope_ok(const Plane& pl, const HostParams& h);
+// Round half up, clamped to 0 .. disp_num-1.
+int plane_prior(const Plane& pl, int x, int y, int disp_num);
+
+// Whether integer pixel (x, y) belongs to the triangle under the top-left
+// fill rule (orientation-independent).
+bool triangle_covers(const SupportPoint& v0, const SupportPoint& v1, const SupportPoint& v2, int x, int y);
+
+struct PriorStats {
+  int triangles = 0;
+  int valid_planes = 0;
+  long long pixels = 0;  // pixels given a prior
+};
+
+// Rasterizes every triangle's plane into the frame buffer's prior bytes
+// (clearing them first). Pixels in no triangle, or of an invalid plane, are
+// NONE.
+PriorStats rasterize_prior(FrameBuffer& fb, const std::vector<SupportPoint>& pts,
+                           const std::vector<Triangle>& tris, int disp_num, const HostParams& h);
+
+}  // namespace elas

@@ -1,0 +1,92 @@
+#include "elas/pipeline.hpp"
+
+#include <chrono>
+#include <thread>
+
+#include "elas/census.hpp"
+
+namespace elas {
+namespace {
+
+class StageClock {
+ public:
+  explicit StageClock(std::vector<StageTime>& out) : out_(out), t0_(std::chrono::steady_clock::now()) {}
+  void lap(const char* name) {
+    const auto t1 = std::chrono::steady_clock::now();
+    out_.push_back({name, std::chrono::duration<double, std::milli>(t1 - t0_).count()});
+    t0_ = t1;
+  }
+
+ private:
+  std::vector<StageTime>& out_;
+  std::chrono::steady_clock::time_point t0_;
+};
+
+}  // namespace
+
+int resolve_threads(int threads) {
+  return threads > 0 ? threads : static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
+}
+
+double PipelineResult::total_ms() const {
+  double t = 0;
+  for (const auto& s : stages) t += s.ms;
+  return t;
+}
+
+PipelineResult run_pipeline(const PipelineInputs& in, const PipelineParams& p) {
+  validate(p);
+  if (!in.left || !in.right) throw std::invalid_argument("run_pipeline: left and right images are required");
+  const int threads = resolve_threads(p.threads);
+  PipelineResult r;
+  r.width = in.left->width;
+  r.height = in.left->height;
+  StageClock clock(r.stages);
+
+  r.frame = make_frame_buffer(*in.left, *in.right);
+  validate_frame(r.width, r.height, p);
+  clock.lap("frame buffer");
+
+  // F1..F3
+  const CensusImage csl = census_transform(*in.left, p.support.window, threads);
+  const CensusImage csr = census_transform(*in.right, p.support.window, threads);
+  clock.lap("F1 census (support)");
+  r.support.support = support_match(csl, csr, p.support, threads);
+  clock.lap("F2 support match");
+  r.support.consistent =
+      consistency_filter(r.support.support, p.synth.incon_win, p.support.incon_thresh, p.support.min_support, threads);
+  r.support.kept = redundancy_filter(r.support.consistent, p.support.redun_dist, p.support.redun_thresh);
+  clock.lap("F3 support filter");
+  r.kept = points_of(r.support.kept);
+  r.records = pack_records(r.kept);
+  clock.lap("F4 records");
+
+  // H1
+  r.grid = build_grid(r.kept, r.width, r.height, p.dense.grid_size, p.dense.disp_num, p.synth.num_disp,
+                      p.host.grid_diffusion);
+  clock.lap("H1 grid vectors");
+
+  // H2..H4
+  if (in.prior_override) {
+    set_prior(r.frame, *in.prior_override);
+    clock.lap("H4 prior (from file)");
+  } else if (!p.grid_only && in.triangulate) {
+    r.used = subsample(r.kept, p.host.subsample);
+    if (p.host.corners) add_corners(r.used, r.width, r.height);
+    clock.lap("H2 subsample");
+    r.triangles = in.triangulate(r.used);
+    clock.lap("H3 delaunay");
+    r.prior_stats = rasterize_prior(r.frame, r.used, r.triangles, p.dense.disp_num, p.host);
+    clock.lap("H4 planes + prior");
+  }
+
+  // F5
+  const CensusImage cdl = census_transform(*in.left, p.dense.window, threads);
+  const CensusImage cdr = census_transform(*in.right, p.dense.window, threads);
+  clock.lap("F5 census (dense)");
+  r.dense = dense_match(cdl, cdr, r.frame, r.grid, p.dense, threads);
+  clock.lap("F5 dense match + LR");
+  return r;
+}
+
+}  // namespace elas

@@ -1,0 +1,105 @@
+#include "elas/support.hpp"
+
+#include <algorithm>
+#include <cstdlib>
+#include <stdexcept>
+#include <vector>
+
+#include "elas/parallel.hpp"
+
+namespace elas {
+
+bool support_accept(int m1, int m2, int ratio) {
+  if (ratio > 0) return 256 * m1 < ratio * m2;
+  return m1 < (m2 >> 1) + (m2 >> 2) + (m2 >> 3) + (m2 >> 5);
+}
+
+MinPair min_pair(const int* cost, int count, int m2_excl) {
+  MinPair r;
+  if (count <= 0) return r;
+  r.d1 = 0;
+  r.m1 = cost[0];
+  for (int d = 1; d < count; ++d)
+    if (cost[d] < r.m1) {
+      r.m1 = cost[d];
+      r.d1 = d;
+    }
+  for (int d = 0; d < count; ++d) {
+    if (std::abs(d - r.d1) <= m2_excl) continue;
+    if (r.m2 < 0 || cost[d] < r.m2) r.m2 = cost[d];
+  }
+  return r;
+}
+
+SparseMap support_match(const CensusImage& cl, const CensusImage& cr, const SupportParams& p, int threads) {
+  if (cl.width() != cr.width() || cl.height() != cr.height() || cl.window() != cr.window())
+    throw std::invalid_argument("support_match: census images differ in size or window");
+  const int w = cl.width(), h = cl.height(), rs = cl.radius(), words = cl.words();
+  SparseMap s(w, h, kNone);
+  parallel_rows(h, threads, [&](int y0, int y1) {
+    std::vector<int> cost(static_cast<std::size_t>(p.disp_num));
+    for (int y = std::max(y0, rs); y < std::min(y1, h - rs); ++y) {
+      for (int x = rs; x < w - rs; ++x) {
+        const int dmax = std::min(p.disp_num - 1, x - rs);
+        const int count = dmax + 1;
+        if (count < p.min_candidates) continue;
+        const std::uint64_t* a = cl.at(x, y);
+        for (int d = 0; d < count; ++d) cost[d] = hamming(a, cr.at(x - d, y), words);
+        const MinPair mp = min_pair(cost.data(), count, p.m2_excl);
+        if (mp.m2 < 0) continue;
+        if (support_accept(mp.m1, mp.m2, p.ratio)) s.at(x, y) = static_cast<std::int16_t>(mp.d1);
+      }
+    }
+  });
+  return s;
+}
+
+SparseMap consistency_filter(const SparseMap& s, int q, int incon_thresh, int min_support, int threads) {
+  SparseMap c(s.width, s.height, kNone);
+  parallel_rows(s.height, threads, [&](int y0, int y1) {
+    for (int y = y0; y < y1; ++y) {
+      for (int x = 0; x < s.width; ++x) {
+        const int v = s.at(x, y);
+        if (v == kNone) continue;
+        int n = 0;
+        for (int yy = std::max(0, y - q); yy <= std::min(s.height - 1, y + q); ++yy) {
+          const std::int16_t* row = s.row(yy);
+          for (int xx = std::max(0, x - q); xx <= std::min(s.width - 1, x + q); ++xx)
+            if (row[xx] != kNone && std::abs(row[xx] - v) <= incon_thresh) ++n;
+        }
+        if (n >= min_support) c.at(x, y) = static_cast<std::int16_t>(v);
+      }
+    }
+  });
+  return c;
+}
+
+SparseMap redundancy_filter(const SparseMap& c, int redun_dist, int redun_thresh) {
+  if (redun_dist <= 0) return c;
+  SparseMap k(c.width, c.height, kNone);
+  for (int y = 0; y < c.height; ++y) {
+    for (int x = 0; x < c.width; ++x) {
+      const int v = c.at(x, y);
+      if (v == kNone) continue;
+      bool redundant = false;
+      for (int j = 1; j <= redun_dist && !redundant; ++j) {
+        if (x - j >= 0 && k.at(x - j, y) != kNone && std::abs(c.at(x - j, y) - v) <= redun_thresh) redundant = true;
+        if (y - j >= 0 && k.at(x, y - j) != kNone && std::abs(c.at(x, y - j) - v) <= redun_thresh) redundant = true;
+      }
+      if (!redundant) k.at(x, y) = static_cast<std::int16_t>(v);
+    }
+  }
+  return k;
+}
+
+SupportResult run_support(const FrameBuffer& fb, const SupportParams& p, const SynthParams& s, int threads) {
+  const CensusImage cl = census_transform(left_of(fb), p.window, threads);
+  const CensusImage cr = census_transform(right_of(fb), p.window, threads);
+  SupportResult r;
+  r.support = support_match(cl, cr, p, threads);
+  r.consistent = consistency_filter(r.support, s.incon_win, p.incon_thresh, p.min_support, threads);
+  r.kept = redundancy_filter(r.consistent, p.redun_dist, p.redun_thresh);
+  return r;
+}
+
+}  // namespace elas
