@@ -1,5 +1,5 @@
 # OpenCV edge: image I/O, evaluation, synthetic scenes, and the elas-soc tool.
-add_library(elas_cv STATIC image_io.cpp evaluate.cpp synth_scene.cpp)
+add_library(elas_cv STATIC image_io.cpp evaluate.cpp)
 target_include_directories(elas_cv PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(elas_cv PUBLIC elas_core ${OpenCV_LIBS})
 target_include_directories(elas_cv SYSTEM PUBLIC ${OpenCV_INCLUDE_DIRS})

@@ -1,1 +1,336 @@
-int main(){}
+// elas-soc: ELAS stereo matching with the bit-exact reference model of the
+// Zynq pipeline (and, later, the accelerators), plus evaluation and
+// synthetic test scenes.
+#include <CLI/CLI.hpp>
+#include <cstdio>
+#include <filesystem>
+#include <fmt/core.h>
+#include <fmt/format.h>
+#include <nlohmann/json.hpp>
+#include <optional>
+#include <sstream>
+#include <string>
+
+#include "elas/delaunay.hpp"
+#include "elas/pipeline.hpp"
+#include "elas/synth_scene.hpp"
+#include "evaluate.hpp"
+#include "image_io.hpp"
+
+namespace fs = std::filesystem;
+using nlohmann::json;
+
+namespace {
+
+constexpr int kExitBadInput = 2;
+
+// Bad input from the user: printed as "elas-soc: <message>", exit status 2.
+struct UsageError : std::runtime_error {
+  using std::runtime_error::runtime_error;
+};
+
+struct MatchOptions {
+  std::string left, right, out;
+  std::string backend = "ref";
+  int disparities = 128;
+  std::optional<int> disp_num;
+  std::optional<int> dense_window;
+  double scale = 1.0;
+  std::string color, gt, report, prior, dump;
+  double gt_scale = 0;
+  bool lr_off = false;
+  std::string pen;
+};
+
+json eval_json(const elas::EvalResult& e) {
+  return {{"density_pct", e.density_pct()},
+          {"error_estimated_pct", e.error_estimated_pct()},
+          {"error_interpolated_pct", e.error_interpolated_pct()},
+          {"mae", e.mae()},
+          {"gt_pixels", e.gt_pixels},
+          {"estimates", e.estimates}};
+}
+
+void print_eval(const elas::EvalResult& e) {
+  fmt::print("density {:.2f} %  error (estimated) {:.2f} %  error (interpolated) {:.2f} %  MAE {:.3f} px\n",
+             e.density_pct(), e.error_estimated_pct(), e.error_interpolated_pct(), e.mae());
+}
+
+std::string grid_text(const elas::GridMasks& g) {
+  std::string s;
+  for (int gy = 0; gy < g.rows(); ++gy)
+    for (int gx = 0; gx < g.cols(); ++gx) {
+      s += fmt::format("{} {}", gx, gy);
+      const std::uint64_t* c = g.cell(gx, gy);
+      for (int w = 0; w < g.words_per_cell(); ++w) s += fmt::format(" {:016x}", c[w]);
+      s += '\n';
+    }
+  return s;
+}
+
+std::string records_text(const std::vector<elas::SupportPoint>& pts) {
+  std::string s;
+  s.reserve(pts.size() * 12);
+  for (const auto& p : pts) s += fmt::format("{} {} {}\n", p.x, p.y, p.d);
+  return s;
+}
+
+elas::Image<float> load_gt(const std::string& path, double gt_scale, double scale, int w, int h) {
+  elas::Image<float> gt = elas::read_ground_truth(path, gt_scale);
+  if (scale != 1.0) {
+    const int sw = std::max(1, static_cast<int>(std::lround(gt.width * scale)));
+    const int sh = std::max(1, static_cast<int>(std::lround(gt.height * scale)));
+    gt = elas::rescale_ground_truth(gt, sw, sh, scale);
+  }
+  if (gt.width != w || gt.height != h)
+    throw UsageError(fmt::format("{}: ground truth is {}x{} (after --scale), images are {}x{}", path, gt.width,
+                                 gt.height, w, h));
+  return gt;
+}
+
+void parse_pen(const std::string& text, elas::DenseParams& d) {
+  std::stringstream ss(text);
+  std::string item;
+  int i = 0;
+  while (std::getline(ss, item, ',')) {
+    if (i >= 8) throw UsageError("--pen takes 8 comma-separated values, got more");
+    try {
+      std::size_t used = 0;
+      d.pen[i] = std::stoi(item, &used);
+      if (used != item.size()) throw std::invalid_argument(item);
+    } catch (const std::exception&) {
+      throw UsageError("--pen: '" + item + "' is not an integer");
+    }
+    ++i;
+  }
+  if (i != 8) throw UsageError(fmt::format("--pen takes 8 comma-separated values, got {}", i));
+}
+
+int run_match(MatchOptions& o, elas::PipelineParams& p) {
+  if (!(o.scale > 0)) throw UsageError(fmt::format("--scale {} must be > 0", o.scale));
+  elas::set_disparities(p, o.disparities);
+  if (o.disp_num) p.support.disp_num = p.dense.disp_num = *o.disp_num;
+  if (o.dense_window) {
+    p.dense.window = *o.dense_window;
+    if (o.pen.empty() && p.dense.window % 2 == 1 && p.dense.window >= 3) {
+      const elas::PenaltyTable t = elas::default_penalties(p.dense.window);
+      p.dense.pen = t.pen;
+      p.dense.pen_out = t.pen_out;
+    }
+  }
+  if (!o.pen.empty()) parse_pen(o.pen, p.dense);
+  p.dense.lr_en = !o.lr_off;
+  elas::validate(p);
+
+  elas::ImageU8 left = elas::rescale(elas::read_gray(o.left), o.scale);
+  elas::ImageU8 right = elas::rescale(elas::read_gray(o.right), o.scale);
+  if (left.width != right.width || left.height != right.height)
+    throw UsageError(fmt::format("{} is {}x{} but {} is {}x{}", o.left, left.width, left.height, o.right,
+                                 right.width, right.height));
+  elas::validate_frame(left.width, left.height, p);
+
+  std::optional<elas::Image<float>> gt;
+  if (!o.gt.empty()) gt = load_gt(o.gt, o.gt_scale, o.scale, left.width, left.height);
+  std::optional<elas::SparseMap> prior;
+  if (!o.prior.empty()) prior = elas::read_sparse_png(o.prior, left.width, left.height);
+
+  elas::PipelineInputs in;
+  in.left = &left;
+  in.right = &right;
+  in.prior_override = prior ? &*prior : nullptr;
+  // H3 triangulator
+  // TRIANGULATOR-PENDING in.triangulate = [](const std::vector<elas::SupportPoint>& pts) { return elas::delaunay_triangulate(pts); };
+
+  fmt::print("elas-soc match: {}x{}, D = {}, backend {}, {} thread(s)\n", left.width, left.height,
+             p.synth.num_disp, o.backend, elas::resolve_threads(p.threads));
+  const elas::PipelineResult r = elas::run_pipeline(in, p);
+
+  std::optional<elas::EvalResult> ev;
+  if (gt) ev = elas::evaluate(elas::disparity_of(r.dense.disp, r.width, r.height), *gt);
+
+  // Outputs only after everything succeeded.
+  auto parent_dirs = [](const std::string& f) {
+    const fs::path dir = fs::path(f).parent_path();
+    if (!dir.empty()) elas::make_dirs(dir.string());
+  };
+  const elas::Image<std::uint16_t> kitti = elas::kitti_from_disp16(r.dense.disp, r.width, r.height);
+  parent_dirs(o.out);
+  elas::write_png16(o.out, kitti);
+  if (!o.color.empty()) {
+    parent_dirs(o.color);
+    elas::write_color(o.color, r.dense.disp, r.width, r.height, p.dense.disp_num);
+  }
+  if (!o.dump.empty()) {
+    elas::make_dirs(o.dump);
+    const fs::path d(o.dump);
+    elas::write_png16((d / "support.png").string(), elas::png_from_sparse(r.support.support));
+    elas::write_png16((d / "consistent.png").string(), elas::png_from_sparse(r.support.consistent));
+    elas::write_text((d / "records.txt").string(), records_text(r.kept));
+    elas::write_text((d / "grid.txt").string(), grid_text(r.grid));
+    elas::write_png16((d / "prior.png").string(), elas::png_from_sparse(elas::prior_of(r.frame)));
+    elas::write_png16((d / "dense_raw.png").string(), elas::png_from_sparse(r.dense.left_raw));
+    elas::write_png16((d / "disparity.png").string(), kitti);
+  }
+
+  fmt::print("{:<24} {:>10}\n", "stage", "ms");
+  json stages = json::object();
+  for (const auto& s : r.stages) {
+    fmt::print("{:<24} {:>10.2f}\n", s.name, s.ms);
+    stages[s.name] = s.ms;
+  }
+  fmt::print("{:<24} {:>10.2f}\n", "total", r.total_ms());
+  stages["total"] = r.total_ms();
+  long long valid = 0;
+  for (auto v : r.dense.disp) valid += v != elas::kDispInvalid;
+  fmt::print("support points {} (used {}), triangles {}, prior pixels {}, dense valid {} ({:.1f} %)\n",
+             r.kept.size(), r.used.size(), r.triangles.size(), r.prior_stats.pixels, valid,
+             100.0 * valid / (static_cast<double>(r.width) * r.height));
+  if (ev) print_eval(*ev);
+  if (!o.report.empty()) {
+    json j = {{"width", r.width},
+              {"height", r.height},
+              {"backend", o.backend},
+              {"disparities", p.dense.disp_num},
+              {"support_points", r.kept.size()},
+              {"support_points_used", r.used.size()},
+              {"triangles", r.triangles.size()},
+              {"prior_pixels", r.prior_stats.pixels},
+              {"dense_valid", valid},
+              {"threads", elas::resolve_threads(p.threads)},
+              {"stages_ms", stages}};
+    if (ev) j["error"] = eval_json(*ev);
+    parent_dirs(o.report);
+    elas::write_text(o.report, j.dump(2) + "\n");
+  }
+  fmt::print("wrote {}\n", o.out);
+  return 0;
+}
+
+int run_eval(const std::string& disp_path, const std::string& gt_path, double gt_scale, bool as_json) {
+  const elas::Image<float> kitti = elas::read_kitti_disparity(disp_path);
+  elas::Image<float> disp(kitti.width, kitti.height, -1.f);
+  for (std::size_t i = 0; i < kitti.size(); ++i)
+    if (kitti.px[i] > 0) disp.px[i] = kitti.px[i];
+  const elas::Image<float> gt = load_gt(gt_path, gt_scale, 1.0, disp.width, disp.height);
+  const elas::EvalResult e = elas::evaluate(disp, gt);
+  if (as_json)
+    fmt::print("{}\n", eval_json(e).dump(2));
+  else
+    print_eval(e);
+  return 0;
+}
+
+int run_synth(const std::string& dir, int w, int h, unsigned seed) {
+  const elas::SynthScene sc = elas::make_synth_scene(w, h, seed);
+  elas::make_dirs(dir);
+  const fs::path d(dir);
+  auto gt_png = [](const elas::Image<float>& g) {
+    elas::Image<std::uint16_t> out(g.width, g.height, 0);
+    for (std::size_t i = 0; i < g.size(); ++i)
+      out.px[i] = static_cast<std::uint16_t>(std::clamp(std::lround(g.px[i] * 256.0), 0L, 65535L));
+    return out;
+  };
+  elas::write_gray((d / "left.png").string(), sc.left);
+  elas::write_gray((d / "right.png").string(), sc.right);
+  elas::write_png16((d / "gt.png").string(), gt_png(sc.gt));
+  elas::write_png16((d / "gt_right.png").string(), gt_png(sc.gt_right));
+  fmt::print("wrote {}/left.png, right.png, gt.png, gt_right.png ({}x{}, disparities up to {}; GT is KITTI 256 d)\n",
+             dir, w, h, sc.max_disparity);
+  return 0;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  CLI::App app{"elas-soc: ELAS stereo matching, the reference model of the Zynq pipeline"};
+  app.require_subcommand(1);
+  app.set_version_flag("--version", "elas-soc 0.1.0");
+
+  // ---- match ----
+  MatchOptions o;
+  elas::PipelineParams p;
+  auto* m = app.add_subcommand("match", "compute a disparity map (KITTI 16-bit PNG: 256 d, 0 = invalid)");
+  m->add_option("LEFT", o.left, "left image (any OpenCV-readable format; colour becomes grey)")->required();
+  m->add_option("RIGHT", o.right, "right image")->required();
+  m->add_option("-o,--output", o.out, "output disparity PNG")->required();
+  m->add_option("--backend", o.backend, "ref = the C++ reference model")->check(CLI::IsMember({"ref"}))->capture_default_str();
+  m->add_option("--disparities", o.disparities, "D: disparity range 0..D-1 (16..256); sets DISP_NUM too")->capture_default_str();
+  m->add_option("--disp-num", o.disp_num, "DISP_NUM register below D (16..D)");
+  m->add_option("--support-window", p.support.window, "census window of the support stage (odd, 3..13)")->capture_default_str();
+  m->add_option("--dense-window", o.dense_window, "census window of the dense stage (odd, 3..9; default 5; sets the default PEN table)");
+  m->add_option("--subsample", p.host.subsample, "K: keep every K-th support point for the triangulation")->capture_default_str();
+  m->add_option("--grid", p.dense.grid_size, "G: grid cell size (GRID_SIZE, 4..64)")->capture_default_str();
+  m->add_option("--scale", o.scale, "resample both images (and the GT) by this factor first")->capture_default_str();
+  m->add_option("--color", o.color, "also write a colour-mapped disparity PNG");
+  m->add_option("--gt", o.gt, "ground truth to evaluate against (KITTI 16-bit PNG, Middlebury 8-bit PNG/PGM, PFM)");
+  m->add_option("--gt-scale", o.gt_scale, "GT value per pixel of disparity (default: 256 for 16-bit, 1 for 8-bit/PFM)");
+  m->add_option("--report", o.report, "write stage times, counts and errors as JSON");
+  m->add_option("--threads", p.threads, "worker threads (0 = all cores)")->capture_default_str();
+  m->add_flag("--grid-only", p.grid_only, "no triangulation: prior NONE everywhere");
+  m->add_option("--prior", o.prior, "read the prior from a 16-bit PNG (mu + 1, 0 = NONE) instead of computing it");
+  m->add_option("--dump", o.dump, "write the intermediates (support, consistent, records, grid, prior, dense_raw, disparity)");
+  auto* adv = m->add_option_group("pipeline registers", "SPEC §11 run-time parameters");
+  adv->add_option("--min-candidates", p.support.min_candidates, "MIN_CANDIDATES (2..D)")->capture_default_str();
+  adv->add_option("--m2-excl", p.support.m2_excl, "M2_EXCL: neighbours of d1 excluded from m2 (0..2)")->capture_default_str();
+  adv->add_option("--ratio", p.support.ratio, "RATIO: accept iff 256 m1 < RATIO m2; 0 = shift-sum test")->capture_default_str();
+  adv->add_option("--incon-win", p.synth.incon_win, "INCON_WIN: consistency window half-size (synthesis)")->capture_default_str();
+  adv->add_option("--incon-thresh", p.support.incon_thresh, "INCON_THRESH")->capture_default_str();
+  adv->add_option("--min-support", p.support.min_support, "MIN_SUPPORT")->capture_default_str();
+  adv->add_option("--redun-dist", p.support.redun_dist, "REDUN_DIST (0 = off, max 8)")->capture_default_str();
+  adv->add_option("--redun-thresh", p.support.redun_thresh, "REDUN_THRESH")->capture_default_str();
+  adv->add_option("--plane-radius", p.dense.plane_radius, "PLANE_RADIUS (0..7)")->capture_default_str();
+  adv->add_option("--pen", o.pen, "PEN[0..7] as 8 comma-separated values (default 0,5,9,13,15,16,16,16 for Wd 5)");
+  adv->add_option("--pen-out", p.dense.pen_out, "PEN_OUT: cost added outside the plane band")->capture_default_str();
+  adv->add_flag("--no-lr", o.lr_off, "LR_EN = 0: no left-right check");
+  adv->add_option("--lr-thresh", p.dense.lr_thresh, "LR_THRESH")->capture_default_str();
+  adv->add_flag("--corners", p.host.corners, "add the four image corners to the support set");
+  adv->add_flag("--grid-diffusion", p.host.grid_diffusion, "OR each grid mask with its 3x3 neighbours");
+
+  // ---- eval ----
+  std::string e_disp, e_gt;
+  double e_scale = 0;
+  bool e_json = false;
+  auto* e = app.add_subcommand("eval", "evaluate a KITTI disparity PNG against ground truth (KITTI outlier rule)");
+  e->add_option("DISP", e_disp, "disparity PNG (16-bit, 256 d, 0 = invalid)")->required();
+  e->add_option("GT", e_gt, "ground truth")->required();
+  e->add_option("--gt-scale", e_scale, "GT value per pixel of disparity (default: 256 for 16-bit, 1 for 8-bit/PFM)");
+  e->add_flag("--json", e_json, "print JSON");
+
+  // ---- synth ----
+  std::string s_out;
+  int s_w = 320, s_h = 240;
+  unsigned s_seed = 1;
+  auto* s = app.add_subcommand("synth", "write a synthetic stereo pair with exact ground truth");
+  s->add_option("--out", s_out, "output directory")->required();
+  s->add_option("--width", s_w, "width")->capture_default_str();
+  s->add_option("--height", s_h, "height")->capture_default_str();
+  s->add_option("--seed", s_seed, "texture seed")->capture_default_str();
+
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::ParseError& err) {
+    const int rc = app.exit(err);
+    return rc == 0 ? 0 : kExitBadInput;
+  }
+  try {
+    if (*m) return run_match(o, p);
+    if (*e) return run_eval(e_disp, e_gt, e_scale, e_json);
+    if (*s) return run_synth(s_out, s_w, s_h, s_seed);
+  } catch (const UsageError& err) {
+    fmt::print(stderr, "elas-soc: {}\n", err.what());
+    return kExitBadInput;
+  } catch (const elas::FileError& err) {
+    fmt::print(stderr, "elas-soc: {}\n", err.what());
+    return kExitBadInput;
+  } catch (const elas::ParamError& err) {
+    fmt::print(stderr, "elas-soc: invalid parameter: {}\n", err.what());
+    return kExitBadInput;
+  } catch (const std::invalid_argument& err) {
+    fmt::print(stderr, "elas-soc: {}\n", err.what());
+    return kExitBadInput;
+  } catch (const std::exception& err) {
+    fmt::print(stderr, "elas-soc: internal error: {}\n", err.what());
+    return 1;
+  }
+  return 0;
+}

@@ -1,0 +1,44 @@
+// Accuracy against ground truth with KITTI's outlier rule.
+#pragma once
+
+#include <cstdint>
+#include <vector>
+
+#include "elas/image.hpp"
+
+namespace elas {
+
+struct EvalResult {
+  long long pixels = 0;          // W * H
+  long long estimates = 0;       // pixels with an estimate
+  long long gt_pixels = 0;       // pixels with ground truth
+  long long gt_with_estimate = 0;
+  long long bad_estimated = 0;   // bad among gt_with_estimate
+  long long bad_interpolated = 0;  // bad among gt_pixels after interpolation
+  double abs_error_sum = 0;      // over gt_with_estimate
+
+  double density_pct() const { return pixels ? 100.0 * estimates / pixels : 0; }
+  double error_estimated_pct() const { return gt_with_estimate ? 100.0 * bad_estimated / gt_with_estimate : 0; }
+  double error_interpolated_pct() const { return gt_pixels ? 100.0 * bad_interpolated / gt_pixels : 0; }
+  double mae() const { return gt_with_estimate ? abs_error_sum / gt_with_estimate : 0; }
+};
+
+// KITTI devkit: bad iff |d - gt| > 3 and |d - gt| > 0.05 gt (strict).
+inline bool kitti_bad(double d, double gt) {
+  const double e = d > gt ? d - gt : gt - d;
+  return e > 3.0 && e > 0.05 * gt;
+}
+
+// Estimates < 0 are missing. KITTI-style background interpolation: each gap
+// in a row takes the smaller of its bounding values, row ends the nearest
+// valid value, and pixels still empty the nearest valid value in the column.
+Image<float> interpolate_background(const Image<float>& disp);
+
+// disp: estimate per pixel (< 0 = none); gt: ground truth (<= 0 = unknown).
+// Both must be the same size (std::invalid_argument otherwise).
+EvalResult evaluate(const Image<float>& disp, const Image<float>& gt);
+
+// DISP16 words (0xFFFF invalid) as float disparities (-1 = none).
+Image<float> disparity_of(const std::vector<std::uint16_t>& disp16, int w, int h);
+
+}  // namespace elas
