@@ -5,3 +5,7 @@ target_link_libraries(elas_host_tests PRIVATE elas_core elas_catch_main)
 target_compile_options(elas_host_tests PRIVATE ${ELAS_WARNINGS})
 target_compile_definitions(elas_host_tests PRIVATE ELAS_SHARED_DIR="${CMAKE_SOURCE_DIR}/../shared")
 catch_discover_tests(elas_host_tests)
+
+if(TARGET elas-soc)
+  add_test(NAME cli.elas_soc COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/test_cli.sh $<TARGET_FILE:elas-soc>)
+endif()
