@@ -1,5 +1,6 @@
 #include "elas/records.hpp"
 
+#include <cstdio>
 #include <stdexcept>
 #include <string>
 
@@ -28,9 +29,12 @@ std::vector<SupportPoint> unpack_records(const std::vector<std::uint32_t>& words
   pts.reserve(words.size() - 1);
   for (std::size_t i = 0; i + 1 < words.size(); ++i) {
     const SupportPoint p = unpack_record(words[i]);
-    if (is_trailer(words[i]) || p.x >= width || p.y >= height)
-      throw std::runtime_error("support record " + std::to_string(i) + " (0x" + std::to_string(words[i]) +
-                               ") lies outside the " + std::to_string(width) + "x" + std::to_string(height) + " frame");
+    if (is_trailer(words[i]) || p.x >= width || p.y >= height) {
+      char hex[16];
+      std::snprintf(hex, sizeof hex, "0x%08X", static_cast<unsigned>(words[i]));
+      throw std::runtime_error("support record " + std::to_string(i) + " (" + hex + ") lies outside the " +
+                               std::to_string(width) + "x" + std::to_string(height) + " frame");
+    }
     pts.push_back(p);
   }
   return pts;
