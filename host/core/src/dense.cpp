@@ -14,8 +14,11 @@ DenseResult dense_match(const CensusImage& cl, const CensusImage& cr, const Fram
   const int w = cl.width(), h = cl.height(), rd = cl.radius(), words = cl.words();
   if (cr.width() != w || cr.height() != h || fb.width != w || fb.height != h)
     throw std::invalid_argument("dense_match: census images and frame buffer differ in size");
-  if (grid.cols() != ceil_div(w, grid.grid_size()) || grid.rows() != ceil_div(h, grid.grid_size()))
-    throw std::invalid_argument("dense_match: grid does not cover the frame");
+  if (cl.window() != p.window || cr.window() != p.window)
+    throw std::invalid_argument("dense_match: census window differs from the dense window Wd");
+  if (grid.grid_size() != p.grid_size || grid.cols() != ceil_div(w, p.grid_size) ||
+      grid.rows() != ceil_div(h, p.grid_size))
+    throw std::invalid_argument("dense_match: grid masks are not the GRID_SIZE cells of this frame");
   if (grid.words_per_cell() * 64 < p.disp_num) throw std::invalid_argument("dense_match: grid masks narrower than DISP_NUM");
 
   DenseResult res;

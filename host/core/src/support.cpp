@@ -34,6 +34,7 @@ MinPair min_pair(const int* cost, int count, int m2_excl) {
 SparseMap support_match(const CensusImage& cl, const CensusImage& cr, const SupportParams& p, int threads) {
   if (cl.width() != cr.width() || cl.height() != cr.height() || cl.window() != cr.window())
     throw std::invalid_argument("support_match: census images differ in size or window");
+  if (cl.window() != p.window) throw std::invalid_argument("support_match: census window differs from the support window Ws");
   const int w = cl.width(), h = cl.height(), rs = cl.radius(), words = cl.words();
   SparseMap s(w, h, kNone);
   parallel_rows(h, threads, [&](int y0, int y1) {
