@@ -1,0 +1,337 @@
+// Properties of the reference model on random and synthetic frames: shifted
+// pairs give their shift, the stages agree with a direct (slow) reading of
+// SPEC §4 and §9, threads do not change results, the pipeline is
+// deterministic.
+#include <catch2/catch.hpp>
+
+#include <climits>
+#include <cstdlib>
+#include <random>
+#include <vector>
+
+#include "elas/dense.hpp"
+#include "elas/pipeline.hpp"
+#include "elas/support.hpp"
+#include "test_helpers.hpp"
+
+using namespace elas;
+using elas_test::random_image;
+using elas_test::shifted_pair;
+
+namespace {
+
+// A shifted pair with some pixels of the right image replaced by noise, so
+// that matching is not trivially unambiguous everywhere.
+elas_test::Pair noisy_pair(int w, int h, int k, unsigned seed, int noise_per_mille) {
+  elas_test::Pair p = shifted_pair(w, h, k, seed);
+  std::mt19937 rng(seed + 1000);
+  std::uniform_int_distribution<int> u(0, 999), v(0, 255);
+  for (auto& px : p.right.px)
+    if (u(rng) < noise_per_mille) px = static_cast<std::uint8_t>(v(rng));
+  return p;
+}
+
+// SPEC §4, read literally.
+SparseMap support_oracle(const CensusImage& cl, const CensusImage& cr, const SupportParams& p) {
+  const int w = cl.width(), h = cl.height(), rs = cl.radius();
+  SparseMap s(w, h, kNone);
+  for (int y = rs; y < h - rs; ++y)
+    for (int x = rs; x < w - rs; ++x) {
+      const int dmax = std::min(p.disp_num - 1, x - rs);
+      if (dmax + 1 < p.min_candidates) continue;
+      std::vector<int> c;
+      for (int d = 0; d <= dmax; ++d) c.push_back(hamming(cl.at(x, y), cr.at(x - d, y), cl.words()));
+      int m1 = INT_MAX;
+      for (int v : c) m1 = std::min(m1, v);
+      int d1 = 0;
+      while (c[d1] != m1) ++d1;
+      int m2 = INT_MAX;
+      for (int d = 0; d <= dmax; ++d)
+        if (std::abs(d - d1) > p.m2_excl) m2 = std::min(m2, c[d]);
+      if (m2 == INT_MAX) continue;
+      const bool ok = p.ratio > 0 ? static_cast<double>(m1) < m2 * (p.ratio / 256.0)
+                                  : m1 < m2 / 2 + m2 / 4 + m2 / 8 + m2 / 32;
+      if (ok) s.at(x, y) = static_cast<std::int16_t>(d1);
+    }
+  return s;
+}
+
+// SPEC §9, read literally: candidates, E, dL, then dR per right pixel from
+// its own definition.
+DenseResult dense_oracle(const CensusImage& cl, const CensusImage& cr, const FrameBuffer& fb, const GridMasks& g,
+                         const DenseParams& p) {
+  const int w = cl.width(), h = cl.height(), rd = cl.radius();
+  DenseResult r;
+  r.left_raw = SparseMap(w, h, kNone);
+  r.disp.assign(static_cast<std::size_t>(w) * h, kDispInvalid);
+  auto candidate = [&](int x, int y, int d) {
+    if (x < rd || x >= w - rd || y < rd || y >= h - rd || d < 0 || d > std::min(p.disp_num - 1, x - rd)) return false;
+    const int mu = fb.prior(x, y);
+    return (mu != kNone && std::abs(d - mu) <= p.plane_radius) || g.test(x / g.grid_size(), y / g.grid_size(), d);
+  };
+  auto energy = [&](int x, int y, int d) {
+    const int mu = fb.prior(x, y);
+    const bool band = mu != kNone && std::abs(d - mu) <= p.plane_radius;
+    return hamming(cl.at(x, y), cr.at(x - d, y), cl.words()) + (band ? p.pen[std::abs(d - mu)] : p.pen_out);
+  };
+  for (int y = 0; y < h; ++y) {
+    for (int x = 0; x < w; ++x) {
+      int best = INT_MAX;
+      for (int d = 0; d < p.disp_num; ++d)
+        if (candidate(x, y, d) && energy(x, y, d) < best) {
+          best = energy(x, y, d);
+          r.left_raw.at(x, y) = static_cast<std::int16_t>(d);
+        }
+    }
+    for (int x = 0; x < w; ++x) {
+      const int dl = r.left_raw.at(x, y);
+      if (dl < 0) continue;
+      bool ok = true;
+      if (p.lr_en) {
+        const int xr = x - dl;
+        int best = INT_MAX, dr = -1;
+        for (int d = 0; d < p.disp_num && xr + d < w; ++d)
+          if (candidate(xr + d, y, d) && energy(xr + d, y, d) < best) {
+            best = energy(xr + d, y, d);
+            dr = d;
+          }
+        ok = dr >= 0 && std::abs(dr - dl) <= p.lr_thresh;
+      }
+      if (ok) r.disp[static_cast<std::size_t>(y) * w + x] = static_cast<std::uint16_t>(16 * dl);
+    }
+  }
+  return r;
+}
+
+}  // namespace
+
+// On uniform noise a few census descriptors repeat (a centre darker or
+// brighter than its whole window gives all ones or all zeros), so "exactly k"
+// can only fail through such an exact tie: C(d) = 0 for a smaller d.
+TEST_CASE("support: a right image shifted by k gives disparity k wherever accepted", "[properties][support]") {
+  for (int ws : {5, 9})
+    for (int k : {0, 3, 17}) {
+      const elas_test::Pair pr = shifted_pair(64, 24, k, 100 + k);
+      const int rs = (ws - 1) / 2;
+      const CensusImage cl = census_transform(pr.left, ws), cr = census_transform(pr.right, ws);
+      for (int excl : {0, 1}) {
+        SupportParams p;
+        p.window = ws;
+        p.disp_num = 32;
+        p.m2_excl = excl;
+        const SparseMap s = support_match(cl, cr, p);
+        int eligible = 0, accepted = 0;
+        for (int y = rs; y < 24 - rs; ++y)
+          for (int x = rs; x < 64 - rs; ++x) {
+            // d = k is a candidate and the whole window is a shifted copy
+            if (x - rs < k || x - rs + 1 < p.min_candidates) continue;
+            ++eligible;
+            const int d = s.at(x, y);
+            INFO("ws " << ws << " k " << k << " M2_EXCL " << excl << " at " << x << "," << y << ": " << d);
+            if (d != kNone && d != k) {
+              // only an exact tie next to k (excluded from m2) can win
+              REQUIRE(excl > 0);
+              REQUIRE(d < k);
+              REQUIRE(k - d <= excl);
+              REQUIRE(hamming(cl.at(x, y), cr.at(x - d, y), cl.words()) == 0);
+            }
+            accepted += d == k;
+          }
+        CHECK(eligible > 300);
+        CHECK(accepted >= eligible * 9 / 10);
+      }
+    }
+}
+
+TEST_CASE("dense: a shifted pair gives k where the mask or the prior holds k", "[properties][dense]") {
+  const int w = 64, h = 24;
+  for (int k : {0, 5, 12}) {
+    const elas_test::Pair pr = shifted_pair(w, h, k, 200 + k);
+    FrameBuffer fb = make_frame_buffer(pr.left, pr.right);
+    const CensusImage cl = census_transform(pr.left, 5), cr = census_transform(pr.right, 5);
+    DenseParams p;
+    p.disp_num = 32;
+    p.grid_size = 8;
+    for (int with_prior = 0; with_prior < 2; ++with_prior) {
+      GridMasks g(w, h, 8, 32);
+      if (with_prior) {
+        set_prior(fb, SparseMap(w, h, static_cast<std::int16_t>(k)));
+      } else {
+        for (int gy = 0; gy < g.rows(); ++gy)
+          for (int gx = 0; gx < g.cols(); ++gx)
+            for (int d : {k, k + 3, 30, k >= 2 ? k - 2 : 1}) g.set(gx, gy, d);
+      }
+      const DenseResult r = run_dense(fb, g, p);
+      int total = 0, good = 0;
+      for (int y = 2; y < h - 2; ++y)
+        for (int x = 2 + k; x < w - 2; ++x) {
+          const int dl = r.left_raw.at(x, y);
+          INFO("k " << k << " prior " << with_prior << " at " << x << "," << y << ": dL " << dl);
+          // E(k) = C(k) + pen = 0 + pen is the least possible energy: with the
+          // prior (PEN[0] = 0 < PEN[i]) nothing ties it; with the mask only
+          // (PEN_OUT everywhere) a smaller d of cost 0 can
+          if (dl != k) {
+            REQUIRE(!with_prior);
+            REQUIRE(dl < k);
+            REQUIRE(hamming(cl.at(x, y), cr.at(x - dl, y), cl.words()) == 0);
+          }
+          ++total;
+          good += r.disp[static_cast<std::size_t>(y) * w + x] == 16 * k;
+        }
+      CHECK(good >= total * 95 / 100);
+    }
+  }
+}
+
+TEST_CASE("support_match equals a literal reading of SPEC §4", "[properties][support]") {
+  const elas_test::Pair pr = noisy_pair(72, 20, 6, 7, 300);
+  for (int ws : {5, 9}) {
+    const CensusImage cl = census_transform(pr.left, ws), cr = census_transform(pr.right, ws);
+    for (int ratio : {0, 128, 205, 255})
+      for (int excl : {0, 1, 2})
+        for (int minc : {2, 10}) {
+          SupportParams p;
+          p.window = ws;
+          p.disp_num = 24;
+          p.ratio = ratio;
+          p.m2_excl = excl;
+          p.min_candidates = minc;
+          INFO("ws " << ws << " RATIO " << ratio << " M2_EXCL " << excl << " MIN_CANDIDATES " << minc);
+          const SparseMap s = support_match(cl, cr, p);
+          REQUIRE(s == support_oracle(cl, cr, p));
+          int n = 0;
+          for (auto v : s.px) n += v != kNone;
+          CHECK(n > 0);
+        }
+  }
+}
+
+TEST_CASE("dense_match equals a literal reading of SPEC §9", "[properties][dense]") {
+  const int w = 56, h = 14;
+  const elas_test::Pair pr = noisy_pair(w, h, 4, 9, 200);
+  FrameBuffer fb = make_frame_buffer(pr.left, pr.right);
+  std::mt19937 rng(42);
+  SparseMap prior(w, h, kNone);
+  for (auto& v : prior.px)
+    if (rng() % 3) v = static_cast<std::int16_t>(rng() % 20);
+  set_prior(fb, prior);
+  GridMasks g(w, h, 4, 32);
+  for (auto& b : g.beats()) {
+    const std::uint64_t r1 = rng(), r2 = rng();
+    b = r1 & r2 & 0xFFFFFFFFu;  // about one bit in four
+  }
+  for (int wd : {3, 5}) {
+    const CensusImage cl = census_transform(pr.left, wd), cr = census_transform(pr.right, wd);
+    for (int radius : {0, 2, 4})
+      for (int lr : {0, 1})
+        for (int thr : {0, 1}) {
+          DenseParams p;
+          p.window = wd;
+          p.disp_num = 20;
+          p.grid_size = 4;
+          p.plane_radius = radius;
+          p.lr_en = lr != 0;
+          p.lr_thresh = thr;
+          p.pen_out = 11;
+          INFO("Wd " << wd << " radius " << radius << " LR " << lr << " thresh " << thr);
+          const DenseResult a = dense_match(cl, cr, fb, g, p);
+          const DenseResult b = dense_oracle(cl, cr, fb, g, p);
+          REQUIRE(a.left_raw == b.left_raw);
+          REQUIRE(a.disp == b.disp);
+          int valid = 0, rejected = 0;
+          for (std::size_t i = 0; i < a.disp.size(); ++i) {
+            valid += a.disp[i] != kDispInvalid;
+            rejected += a.left_raw.px[i] != kNone && a.disp[i] == kDispInvalid;
+          }
+          CHECK(valid > 0);
+          if (lr && !thr) CHECK(rejected > 0);  // the check has something to do here
+        }
+  }
+}
+
+TEST_CASE("threads = 1 and threads = 2, 3 give identical results", "[properties]") {
+  const int w = 64, h = 48;
+  const elas_test::Pair pr = noisy_pair(w, h, 5, 3, 100);
+  const CensusImage c1 = census_transform(pr.left, 9, 1), r1 = census_transform(pr.right, 9, 1);
+  SupportParams sp;
+  sp.disp_num = 32;
+  const SparseMap s1 = support_match(c1, r1, sp, 1);
+  const SparseMap f1 = consistency_filter(s1, 4, 1, 20, 1);
+  FrameBuffer fb = make_frame_buffer(pr.left, pr.right);
+  SparseMap prior(w, h, kNone);
+  for (int y = 0; y < h; ++y)
+    for (int x = 0; x < w / 2; ++x) prior.at(x, y) = static_cast<std::int16_t>((x + y) % 9);
+  set_prior(fb, prior);
+  const GridMasks g = build_grid(points_of(f1), w, h, 20, 32, 32, false);
+  DenseParams dp;
+  dp.disp_num = 32;
+  const DenseResult d1 = run_dense(fb, g, dp, 1);
+  for (int t : {2, 3}) {
+    INFO("threads " << t);
+    const CensusImage c2 = census_transform(pr.left, 9, t), r2 = census_transform(pr.right, 9, t);
+    for (int y = 0; y < h; ++y)
+      for (int x = 0; x < w; ++x)
+        for (int i = 0; i < c1.words(); ++i) REQUIRE(c1.at(x, y)[i] == c2.at(x, y)[i]);
+    const SparseMap s2 = support_match(c2, r2, sp, t);
+    CHECK(s2 == s1);
+    CHECK(consistency_filter(s2, 4, 1, 20, t) == f1);
+    const DenseResult d2 = run_dense(fb, g, dp, t);
+    CHECK(d2.left_raw == d1.left_raw);
+    CHECK(d2.disp == d1.disp);
+  }
+}
+
+TEST_CASE("run_pipeline in grid-only mode: deterministic, stages consistent, shift recovered", "[properties][pipeline]") {
+  const int w = 96, h = 48, k = 7;
+  const elas_test::Pair pr = shifted_pair(w, h, k, 77);
+  PipelineParams p;
+  set_disparities(p, 32);
+  p.grid_only = true;
+  PipelineInputs in;
+  in.left = &pr.left;
+  in.right = &pr.right;
+  p.threads = 1;
+  const PipelineResult a = run_pipeline(in, p);
+  const PipelineResult b = run_pipeline(in, p);
+  p.threads = 2;
+  const PipelineResult c = run_pipeline(in, p);
+  for (const PipelineResult* r : {&b, &c}) {
+    CHECK(r->support.support == a.support.support);
+    CHECK(r->support.kept == a.support.kept);
+    CHECK(r->records == a.records);
+    CHECK(r->grid == a.grid);
+    CHECK(r->frame.words == a.frame.words);
+    CHECK(r->dense.left_raw == a.dense.left_raw);
+    CHECK(r->dense.disp == a.dense.disp);
+  }
+  // stages fit together
+  CHECK(a.kept == points_of(a.support.kept));
+  CHECK(a.records == pack_records(a.kept));
+  CHECK(a.grid == build_grid(a.kept, w, h, 20, 32, 32, false));
+  CHECK(a.used.empty());
+  CHECK(a.triangles.empty());
+  for (std::uint32_t word : a.frame.words) REQUIRE((word >> 16) == 0u);  // prior NONE everywhere
+  REQUIRE(a.kept.size() > 1000u);
+  // k, or k - 1 through an exact descriptor tie (see above), which the
+  // consistency filter (INCON_THRESH 1) lets through
+  std::size_t exact = 0;
+  for (const SupportPoint& s : a.kept) {
+    REQUIRE((s.d == k || s.d == k - 1));
+    exact += s.d == k;
+  }
+  CHECK(exact >= a.kept.size() * 99 / 100);
+  // every cell holds k - 1..k + 1, so the interior right of the shift is k
+  int good = 0, total = 0;
+  for (int y = 2; y < h - 2; ++y)
+    for (int x = 2 + k; x < w - 2; ++x) {
+      ++total;
+      good += a.dense.disp[static_cast<std::size_t>(y) * w + x] == 16 * k;
+    }
+  CHECK(good >= total * 95 / 100);
+
+  // a prior from a file replaces H2..H4
+  SparseMap prior(w, h, static_cast<std::int16_t>(k));
+  in.prior_override = &prior;
+  const PipelineResult o = run_pipeline(in, p);
+  CHECK(prior_of(o.frame) == prior);
+}
