@@ -40,6 +40,8 @@ TEST_CASE("frame-buffer word layout", "[frame]") {
   CHECK(fb.prior(1, 0) == kNone);
   fb.words[1] = 0x01560000u;
   CHECK(fb.prior(1, 0) == 0x56);
+  fb.words[1] = 0x02560000u;  // only bit 0 of the flags byte means "present"
+  CHECK(fb.prior(1, 0) == kNone);
 
   fb.set_prior(2, 1, 7);
   fb.clear_prior();
