@@ -28,23 +28,29 @@ TEST_CASE("census 3x3 of a known patch", "[census]") {
       }
 }
 
+namespace {
+
+// I(x, y) = x + 10 y on an n x n patch
+ImageU8 gradient(int n) {
+  ImageU8 img(n, n);
+  for (int y = 0; y < n; ++y)
+    for (int x = 0; x < n; ++x) img.at(x, y) = static_cast<std::uint8_t>(x + 10 * y);
+  return img;
+}
+
+}  // namespace
+
 TEST_CASE("census 5x5 and 9x9 of a gradient patch", "[census]") {
-  // I(x, y) = x + 10 y: brighter than the centre are the pixels right of it
-  // in its row and every pixel of the rows below.
+  // brighter than the centre are the pixels right of it in its row and every
+  // pixel of the rows below.
   SECTION("w = 5: bits 12..23") {
-    ImageU8 img(5, 5);
-    for (int y = 0; y < 5; ++y)
-      for (int x = 0; x < 5; ++x) img.at(x, y) = static_cast<std::uint8_t>(x + 10 * y);
-    const CensusImage c = census_transform(img, 5);
+    const CensusImage c = census_transform(gradient(5), 5);
     REQUIRE(c.bits() == 24);
     // row -2: k0-4, row -1: k5-9, row 0: k10,k11 | k12,k13, rows +1,+2: k14-23
     CHECK(c.at(2, 2)[0] == 0xFFF000u);
   }
   SECTION("w = 9: bits 40..79 across two words") {
-    ImageU8 img(9, 9);
-    for (int y = 0; y < 9; ++y)
-      for (int x = 0; x < 9; ++x) img.at(x, y) = static_cast<std::uint8_t>(x + 10 * y);
-    const CensusImage c = census_transform(img, 9);
+    const CensusImage c = census_transform(gradient(9), 9);
     REQUIRE(c.bits() == 80);
     REQUIRE(c.words() == 2);
     // rows -4..-1: k0-35, row 0 left: k36-39, row 0 right: k40-43, rows below: k44-79
