@@ -335,3 +335,41 @@ TEST_CASE("run_pipeline in grid-only mode: deterministic, stages consistent, shi
   const PipelineResult o = run_pipeline(in, p);
   CHECK(prior_of(o.frame) == prior);
 }
+
+TEST_CASE("run_pipeline: a flat frame is the trailer alone; options and errors", "[properties][pipeline]") {
+  const ImageU8 flat(40, 30, 128);
+  PipelineParams p;
+  set_disparities(p, 16);
+  p.threads = 1;
+  PipelineInputs in;
+  in.left = &flat;
+  in.right = &flat;
+  const PipelineResult r = run_pipeline(in, p);
+  // every descriptor is zero: C(d) = 0 for all d, m2 = 0, nothing is accepted
+  CHECK(r.kept.empty());
+  CHECK(r.records == std::vector<std::uint32_t>{0xFFF00000u});
+  for (std::uint64_t b : r.grid.beats()) CHECK(b == 0u);
+  REQUIRE(r.dense.disp.size() == 40u * 30u);
+  for (std::uint16_t v : r.dense.disp) REQUIRE(v == kDispInvalid);
+
+  // diffusion is applied to the grid of all kept points
+  const elas_test::Pair pr = shifted_pair(64, 40, 4, 5);
+  in.left = &pr.left;
+  in.right = &pr.right;
+  p.host.grid_diffusion = true;
+  const PipelineResult d = run_pipeline(in, p);
+  REQUIRE_FALSE(d.kept.empty());
+  CHECK(d.grid == build_grid(d.kept, 64, 40, 20, 16, 16, true));
+  CHECK(d.records.size() <= max_record_words(64, 40, 9));
+
+  // bad inputs
+  const ImageU8 small(8, 30);
+  in.left = &small;
+  in.right = &small;
+  CHECK_THROWS_AS(run_pipeline(in, p), ParamError);
+  in.right = &flat;
+  CHECK_THROWS_AS(run_pipeline(in, p), std::invalid_argument);
+  in.left = &flat;
+  p.support.m2_excl = 3;
+  CHECK_THROWS_AS(run_pipeline(in, p), ParamError);
+}
