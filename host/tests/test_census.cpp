@@ -107,7 +107,7 @@ TEST_CASE("census: non-interior pixels have no descriptor", "[census]") {
 
 TEST_CASE("census of a random image matches the bit rule pixel by pixel", "[census]") {
   const ImageU8 img = elas_test::random_image(17, 15, 3);
-  for (int w : {5, 9}) {
+  for (int w : {3, 5, 7, 9, 11, 13}) {
     const int r = (w - 1) / 2;
     const CensusImage c = census_transform(img, w);
     const CensusImage c2 = census_transform(img, w, 2);
