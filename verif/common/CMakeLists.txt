@@ -1,0 +1,29 @@
+# Reusable RTL blocks (rtl/common) against their reference stages, and the
+# BFMs (header-only, target elas_verif_common) used by every bench.
+add_executable(elas_verif_common_tests test_common_blocks.cpp)
+target_link_libraries(elas_verif_common_tests PRIVATE elas_verif_common elas_catch_main)
+# Warnings for our sources only; verilated C++ keeps its own flags.
+set_source_files_properties(test_common_blocks.cpp PROPERTIES COMPILE_OPTIONS "${ELAS_WARNINGS}")
+
+set(C ${ELAS_RTL_DIR}/common)
+elas_verilate(elas_verif_common_tests TOP axis_skid_buffer PREFIX Vskid
+  SOURCES ${C}/axis_skid_buffer.sv ARGS -GDataWidth=33)
+elas_verilate(elas_verif_common_tests TOP tb_census_pipe PREFIX Vcensus9
+  SOURCES ${C}/line_buffer.sv ${C}/window_regs.sv ${C}/census.sv ${CMAKE_CURRENT_SOURCE_DIR}/tb_census_pipe.sv
+  ARGS -GWindow=9 -GDepth=64)
+elas_verilate(elas_verif_common_tests TOP tb_census_pipe PREFIX Vcensus5
+  SOURCES ${C}/line_buffer.sv ${C}/window_regs.sv ${C}/census.sv ${CMAKE_CURRENT_SOURCE_DIR}/tb_census_pipe.sv
+  ARGS -GWindow=5 -GDepth=32)
+elas_verilate(elas_verif_common_tests TOP popcount PREFIX Vpopcount80
+  SOURCES ${C}/popcount.sv ARGS -GWidth=80 -GAddLevels=2 -GUserWidth=16)
+elas_verilate(elas_verif_common_tests TOP popcount PREFIX Vpopcount24
+  SOURCES ${C}/popcount.sv ARGS -GWidth=24 -GAddLevels=1 -GUserWidth=16)
+elas_verilate(elas_verif_common_tests TOP tb_second_min PREFIX Vsecond_min
+  SOURCES ${C}/min_tree.sv ${C}/second_min.sv ${CMAKE_CURRENT_SOURCE_DIR}/tb_second_min.sv)
+elas_verilate(elas_verif_common_tests TOP min_tree PREFIX Vmin_tree100
+  SOURCES ${C}/min_tree.sv ARGS -GLanes=100 -GValWidth=9 -GLevelsPerStage=3 -GTapLevel=2 -GUserWidth=16)
+elas_verilate(elas_verif_common_tests TOP tb_axil_regs PREFIX Vaxil_regs
+  SOURCES ${C}/axil_slave.sv ${CMAKE_CURRENT_SOURCE_DIR}/tb_axil_regs.sv)
+catch_discover_tests(elas_verif_common_tests)
+# Verilator's runtime headers are not -Wextra clean: include them as system headers.
+target_include_directories(elas_verif_common_tests SYSTEM PRIVATE ${VERILATOR_ROOT}/include ${VERILATOR_ROOT}/include/vltstd)

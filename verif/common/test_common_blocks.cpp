@@ -1,0 +1,314 @@
+// Each reusable RTL block of rtl/common against its reference stage (or a
+// direct implementation of the SPEC rule where the block is a sub-step).
+#include <catch2/catch.hpp>
+
+#include <algorithm>
+#include <cstdint>
+#include <random>
+#include <type_traits>
+#include <vector>
+
+#include "Vaxil_regs.h"
+#include "Vcensus5.h"
+#include "Vcensus9.h"
+#include "Vmin_tree100.h"
+#include "Vpopcount24.h"
+#include "Vpopcount80.h"
+#include "Vsecond_min.h"
+#include "Vskid.h"
+#include "axil.hpp"
+#include "axis.hpp"
+#include "elas/census.hpp"
+#include "elas/support.hpp"
+#include "sim.hpp"
+#include "wide.hpp"
+
+using namespace elas::verif;
+
+TEST_CASE("axis_skid_buffer passes every beat in order under random gaps and back-pressure", "[common][skid]") {
+  for (double pv : {1.0, 0.7, 0.3}) {
+    for (double pr : {1.0, 0.6, 0.2}) {
+      Vskid m;
+      Sim<Vskid> sim(m);
+      AxisSource<std::uint64_t> src(m.s_valid_i, m.s_ready_o, m.s_data_i, nullptr, 11, pv);
+      AxisSink<std::uint64_t> snk(m.m_valid_o, m.m_ready_i, m.m_data_o, nullptr, 12, pr);
+      sim.add(src);
+      sim.add(snk);
+      sim.reset();
+      std::mt19937_64 rng(static_cast<std::uint64_t>(pv * 100 + pr * 10));
+      std::vector<std::uint64_t> sent;
+      for (int i = 0; i < 2000; ++i) sent.push_back(rng() & 0x1FFFFFFFFull);
+      src.push_frame(sent, false);
+      const std::uint64_t start = sim.cycles();
+      sim.run_until([&] { return snk.beats().size() == sent.size(); }, 100000, "skid buffer drain");
+      const std::uint64_t took = sim.cycles() - start;
+      sim.step(20);
+      REQUIRE(snk.beats().size() == sent.size());
+      for (std::size_t i = 0; i < sent.size(); ++i) REQUIRE(snk.beats()[i].data == sent[i]);
+      REQUIRE(snk.violations().empty());
+      if (pv == 1.0 && pr == 1.0) REQUIRE(took <= sent.size() + 3);  // one beat per cycle
+    }
+  }
+}
+
+namespace {
+
+template <class M, class DescFn>
+void census_stream_test(int window, int depth, int width, int height, std::uint64_t seed, DescFn desc_of) {
+  std::mt19937 rng(static_cast<unsigned>(seed));
+  elas::ImageU8 img(width, height);
+  // Few grey levels: many equal neighbours, which must give 0 bits.
+  for (auto& p : img.px) p = static_cast<std::uint8_t>(rng() % 2 ? rng() % 4 : rng() % 256);
+  const elas::CensusImage ref = elas::census_transform(img, window);
+  M m;
+  Sim<M> sim(m);
+  const int r = (window - 1) / 2;
+  std::vector<std::vector<std::uint64_t>> out;
+  std::bernoulli_distribution stall(0.2);
+  const int n = width * height;
+  for (int t = 0; t < n + 2;) {
+    const bool en = !stall(rng);
+    m.en_i = en;
+    m.x_i = static_cast<std::remove_reference_t<decltype(m.x_i)>>(t < n ? t % width : 0);
+    m.pix_i = t < n ? img.px[static_cast<std::size_t>(t)] : 0;
+    sim.step();
+    if (en) {
+      out.push_back(desc_of(m));
+      ++t;
+    }
+  }
+  (void)depth;
+  int checked = 0;
+  for (int p = 0; p < n; ++p) {
+    const int x = p % width, y = p / width, xc = x - r, yc = y - r;
+    if (!ref.interior(xc, yc)) continue;
+    const std::vector<std::uint64_t>& got = out[static_cast<std::size_t>(p + 2)];
+    for (int w = 0; w < ref.words(); ++w) REQUIRE(got[static_cast<std::size_t>(w)] == ref.at(xc, yc)[w]);
+    ++checked;
+  }
+  REQUIRE(checked == (width - 2 * r) * (height - 2 * r));
+}
+
+}  // namespace
+
+TEST_CASE("line_buffer + window_regs + census match census_transform (Ws = 9)", "[common][census]") {
+  for (auto [w, h] : {std::pair{9, 9}, {17, 12}, {64, 20}, {33, 15}}) {
+    census_stream_test<Vcensus9>(9, 64, w, h, static_cast<std::uint64_t>(w * 100 + h), [](Vcensus9& m) {
+      return std::vector<std::uint64_t>{get_bits(m.desc_o, 0, 64), get_bits(m.desc_o, 64, 16)};
+    });
+  }
+}
+
+TEST_CASE("line_buffer + window_regs + census match census_transform (Wd = 5)", "[common][census]") {
+  for (auto [w, h] : {std::pair{5, 5}, {32, 9}, {19, 14}}) {
+    census_stream_test<Vcensus5>(5, 32, w, h, static_cast<std::uint64_t>(w * 7 + h),
+                                 [](Vcensus5& m) { return std::vector<std::uint64_t>{m.desc_o}; });
+  }
+}
+
+namespace {
+
+template <class M, class SetFn>
+void popcount_test(int width, int latency, SetFn set_bits_fn) {
+  M m;
+  Sim<M> sim(m);
+  std::mt19937_64 rng(static_cast<std::uint64_t>(width));
+  std::vector<int> expect;
+  std::bernoulli_distribution stall(0.25);
+  int outputs = 0;
+  std::vector<std::uint16_t> tags_seen;
+  for (int t = 0; t < 3000; ++t) {
+    std::vector<std::uint64_t> words(2, 0);
+    const int kind = static_cast<int>(rng() % 4);
+    for (auto& w : words) w = kind == 0 ? ~0ull : kind == 1 ? 0ull : rng() & rng();
+    if (kind == 3) words[0] = rng();
+    if (width < 64) words[0] &= (1ull << width) - 1;
+    if (width - 64 < 64 && width > 64) words[1] &= (1ull << (width - 64)) - 1;
+    if (width <= 64) words[1] = 0;
+    expect.push_back(__builtin_popcountll(words[0]) + __builtin_popcountll(words[1]));
+    const bool en = !stall(rng);
+    set_bits_fn(m, words);
+    m.user_i = static_cast<std::uint16_t>(expect.size() - 1);
+    m.en_i = en;
+    sim.step();
+    if (!en) {
+      expect.pop_back();
+      continue;
+    }
+    tags_seen.push_back(m.user_o);
+    const int tag = static_cast<int>(expect.size()) - latency;
+    if (tag >= 0) {
+      REQUIRE(m.user_o == tag);
+      REQUIRE(static_cast<int>(m.count_o) == expect[static_cast<std::size_t>(tag)]);
+      ++outputs;
+    }
+  }
+  REQUIRE(outputs > 2000);
+}
+
+}  // namespace
+
+TEST_CASE("popcount: 80 bits (AddLevels 2), latency 3, counts exact", "[common][popcount]") {
+  popcount_test<Vpopcount80>(80, 3, [](Vpopcount80& m, const std::vector<std::uint64_t>& w) {
+    set_bits(m.bits_i, 0, 64, w[0]);
+    set_bits(m.bits_i, 64, 16, w[1]);
+  });
+}
+
+TEST_CASE("popcount: 24 bits (AddLevels 1), latency 3, counts exact", "[common][popcount]") {
+  popcount_test<Vpopcount24>(24, 3, [](Vpopcount24& m, const std::vector<std::uint64_t>& w) {
+    m.bits_i = static_cast<std::uint32_t>(w[0]);
+  });
+}
+
+TEST_CASE("min_tree: 100 lanes, 3 levels per stage: min, first argmin, valid, tap", "[common][min_tree]") {
+  Vmin_tree100 m;
+  Sim<Vmin_tree100> sim(m);
+  constexpr int kLanes = 100, kLat = 3, kVW = 9, kTap = 4;
+  std::mt19937_64 rng(5);
+  struct In {
+    std::vector<int> val;
+    std::vector<bool> valid;
+  };
+  std::vector<In> ins;
+  std::bernoulli_distribution stall(0.2);
+  int checked = 0;
+  for (int t = 0; t < 2000; ++t) {
+    In in;
+    const int range = t % 3 == 0 ? 4 : 512;  // many ties or few
+    const int mode = static_cast<int>(rng() % 5);
+    for (int l = 0; l < kLanes; ++l) {
+      in.val.push_back(static_cast<int>(rng() % static_cast<unsigned>(range)));
+      in.valid.push_back(mode == 0 ? false : mode == 1 ? true : rng() % 3 != 0);
+    }
+    for (int l = 0; l < kLanes; ++l) {
+      set_bits(m.val_i, l * kVW, kVW, static_cast<std::uint64_t>(in.val[static_cast<std::size_t>(l)]));
+      set_bits(m.valid_i, l, 1, in.valid[static_cast<std::size_t>(l)]);
+    }
+    const bool en = !stall(rng);
+    m.en_i = en;
+    m.user_i = static_cast<std::uint16_t>(ins.size());
+    sim.step();
+    if (!en) continue;
+    ins.push_back(in);
+    const int tag = static_cast<int>(ins.size()) - kLat;
+    if (tag < 0) continue;
+    REQUIRE(m.user_o == tag);
+    const In& e = ins[static_cast<std::size_t>(tag)];
+    int best = -1;
+    for (int l = 0; l < kLanes; ++l)
+      if (e.valid[static_cast<std::size_t>(l)] &&
+          (best < 0 || e.val[static_cast<std::size_t>(l)] < e.val[static_cast<std::size_t>(best)]))
+        best = l;
+    REQUIRE(static_cast<bool>(m.valid_o) == (best >= 0));
+    if (best >= 0) {
+      REQUIRE(static_cast<int>(m.idx_o) == best);
+      REQUIRE(static_cast<int>(m.min_o) == e.val[static_cast<std::size_t>(best)]);
+    }
+    for (int b = 0; b < 128 / kTap; ++b) {
+      int bm = -1;
+      for (int l = b * kTap; l < std::min(kLanes, (b + 1) * kTap); ++l)
+        if (e.valid[static_cast<std::size_t>(l)] && (bm < 0 || e.val[static_cast<std::size_t>(l)] < bm))
+          bm = e.val[static_cast<std::size_t>(l)];
+      REQUIRE(static_cast<bool>((m.tap_valid_o >> b) & 1) == (bm >= 0));
+      if (bm >= 0) REQUIRE(static_cast<int>(get_bits(m.tap_min_o, b * kVW, kVW)) == bm);
+    }
+    ++checked;
+  }
+  REQUIRE(checked > 1500);
+}
+
+TEST_CASE("min_tree + second_min give min_pair's m1, d1 and m2 (128 lanes)", "[common][second_min]") {
+  Vsecond_min m;
+  Sim<Vsecond_min> sim(m);
+  constexpr int kLanes = 128, kVW = 7, kLat = 4 + 6;
+  std::mt19937_64 rng(9);
+  struct In {
+    std::vector<int> cost;
+    std::vector<bool> valid;
+    int count, excl;
+    bool prefix;
+  };
+  std::vector<In> ins;
+  std::bernoulli_distribution stall(0.15);
+  int checked = 0, with_m2 = 0;
+  for (int t = 0; t < 4000; ++t) {
+    In in;
+    in.count = 1 + static_cast<int>(rng() % kLanes);
+    in.excl = static_cast<int>(rng() % 3);
+    in.prefix = t % 4 != 0;
+    const int range = t % 2 ? 81 : 6;
+    for (int l = 0; l < kLanes; ++l) {
+      in.cost.push_back(static_cast<int>(rng() % static_cast<unsigned>(range)));
+      in.valid.push_back(in.prefix ? l < in.count : rng() % 4 != 0);
+    }
+    // Plant a clear minimum near a block edge now and then.
+    if (t % 5 == 0) in.cost[rng() % static_cast<unsigned>(in.count)] = 0;
+    for (int l = 0; l < kLanes; ++l) {
+      set_bits(m.val_i, l * kVW, kVW, static_cast<std::uint64_t>(in.cost[static_cast<std::size_t>(l)]));
+      set_bits(m.valid_i, l, 1, in.valid[static_cast<std::size_t>(l)]);
+    }
+    m.excl_i = static_cast<std::uint8_t>(in.excl);
+    m.tag_i = static_cast<std::uint16_t>(ins.size());
+    const bool en = !stall(rng);
+    m.en_i = en;
+    sim.step();
+    if (!en) continue;
+    ins.push_back(in);
+    const int tag = static_cast<int>(ins.size()) - kLat;
+    if (tag < 0) continue;
+    REQUIRE(m.tag_o == tag);
+    const In& e = ins[static_cast<std::size_t>(tag)];
+    elas::MinPair ref;
+    if (e.prefix) {
+      ref = elas::min_pair(e.cost.data(), e.count, e.excl);  // the reference stage
+    } else {
+      for (int l = 0; l < kLanes; ++l)
+        if (e.valid[static_cast<std::size_t>(l)] && (ref.d1 < 0 || e.cost[static_cast<std::size_t>(l)] < ref.m1)) {
+          ref.d1 = l;
+          ref.m1 = e.cost[static_cast<std::size_t>(l)];
+        }
+      for (int l = 0; l < kLanes && ref.d1 >= 0; ++l)
+        if (e.valid[static_cast<std::size_t>(l)] && std::abs(l - ref.d1) > e.excl &&
+            (ref.m2 < 0 || e.cost[static_cast<std::size_t>(l)] < ref.m2))
+          ref.m2 = e.cost[static_cast<std::size_t>(l)];
+    }
+    REQUIRE(static_cast<bool>(m.valid1_o) == (ref.d1 >= 0));
+    if (ref.d1 < 0) continue;
+    REQUIRE(static_cast<int>(m.d1_o) == ref.d1);
+    REQUIRE(static_cast<int>(m.m1_o) == ref.m1);
+    REQUIRE(static_cast<bool>(m.valid2_o) == (ref.m2 >= 0));
+    if (ref.m2 >= 0) {
+      REQUIRE(static_cast<int>(m.m2_o) == ref.m2);
+      ++with_m2;
+    }
+    ++checked;
+  }
+  REQUIRE(checked > 3000);
+  REQUIRE(with_m2 > 2500);
+}
+
+TEST_CASE("axil_slave: register writes, read-back, read side effects, under stream-like interleaving",
+          "[common][axil]") {
+  Vaxil_regs m;
+  Sim<Vaxil_regs> sim(m);
+  AxilMaster<std::uint8_t> axil(ELAS_AXIL_PORTS(m), [&] { sim.step(); });
+  sim.add(axil);
+  sim.reset();
+  std::mt19937 rng(3);
+  std::uint32_t regs[4] = {0, 0, 0, 0};
+  for (int i = 0; i < 4; ++i) REQUIRE(axil.read(static_cast<std::uint32_t>(4 * i)) == 0);
+  for (int n = 0; n < 200; ++n) {
+    const int r = static_cast<int>(rng() % 4);
+    regs[r] = rng();
+    axil.write(static_cast<std::uint32_t>(4 * r), regs[r]);
+    if (rng() % 2) sim.step(rng() % 5);
+    const int q = static_cast<int>(rng() % 4);
+    REQUIRE(axil.read(static_cast<std::uint32_t>(4 * q)) == regs[q]);
+  }
+  REQUIRE(axil.read(0x10) == 0xC0DE0001u);
+  const std::uint32_t before = axil.read(0x14);
+  REQUIRE(axil.read(0x14) == before + 1);  // exactly one rd_o per read
+  axil.write(0x10, 0x12345678u);            // read-only: ignored
+  REQUIRE(axil.read(0x10) == 0xC0DE0001u);
+}
