@@ -39,22 +39,22 @@ inline std::int64_t in_circle(const Pt& a, const Pt& b, const Pt& c, const Pt& d
   return al * (bdx * cdy - cdx * bdy) + bl * (cdx * ady - adx * cdy) + cl * (adx * bdy - bdx * ady);
 }
 
-inline int next_edge(int e) { return e % 3 == 2 ? e - 2 : e + 1; }
-inline int prev_edge(int e) { return e % 3 == 0 ? e + 2 : e - 1; }
+// Half-edge k (0..2) of triangle t has id e = 4 t + k and runs from vertex
+// k to vertex k + 1 (mod 3). A triangle is 8 ints, its three vertices then
+// the three twin half-edges (-1: hull edge), so one 32-byte block holds
+// everything a walk step or a flip reads.
+inline int next_edge(int e) { return (e & 3) == 2 ? e - 2 : e + 1; }
+inline int prev_edge(int e) { return (e & 3) == 0 ? e + 2 : e - 1; }
+inline int tri_of(int e) { return e >> 2; }
 
-// Triangles as half-edges: edge e of triangle e / 3 runs from vertex tv[e]
-// to tv[next_edge(e)]; twin[e] is the opposite half-edge or -1 (hull).
 // Triangle slots are rewritten in place by flips, never freed, so any slot
 // is a valid place to start a walk.
 class Mesh {
  public:
-  explicit Mesh(std::vector<Pt> pts) : p_(std::move(pts)) {
-    tv_.reserve(6 * p_.size());
-    twin_.reserve(6 * p_.size());
-  }
+  Mesh(std::vector<Pt> pts, int max_triangles) : p_(std::move(pts)), d_(8 * static_cast<std::size_t>(max_triangles)) {}
 
-  int triangles() const { return static_cast<int>(tv_.size() / 3); }
-  int vertex(int e) const { return tv_[e]; }
+  int triangles() const { return nt_; }
+  int vertex(int t, int k) const { return d_[8 * t + k]; }
   long long flips() const { return flips_; }
   long long walk_steps() const { return steps_; }
 
@@ -63,15 +63,16 @@ class Mesh {
     const int h = static_cast<int>(hull.size());
     for (int i = 1; i + 1 < h; ++i) {
       const int t = add(hull[0], hull[i], hull[i + 1]);
-      if (i > 1) link(3 * t, 3 * (t - 1) + 2);
+      if (i > 1) link(4 * t, 4 * (t - 1) + 2);
     }
-    for (int e = 0; e < static_cast<int>(tv_.size()); ++e)
-      if (twin_[e] > e) stack_.push_back(e);
+    for (int t = 0; t < nt_; ++t)
+      for (int k = 0; k < 3; ++k)
+        if (twin(4 * t + k) > 4 * t + k) stack_.push_back(4 * t + k);
     legalize(true);
   }
 
   // Inserts vertex v, locating it from triangle `start`. Returns a triangle
-  // incident to v.
+  // near v.
   int insert(int v, int start) {
     int on_edge = -1;
     const int t = locate(start, p_[v], on_edge);
@@ -85,34 +86,41 @@ class Mesh {
   }
 
  private:
+  int& vert(int e) { return d_[e + (e & ~3)]; }
+  int& twin(int e) { return d_[e + (e & ~3) + 4]; }
+
   int add(int a, int b, int c) {
-    const int t = triangles();
-    tv_.push_back(a);
-    tv_.push_back(b);
-    tv_.push_back(c);
-    twin_.insert(twin_.end(), 3, -1);
+    if (nt_ * 8 >= static_cast<int>(d_.size())) throw std::logic_error("delaunay: triangle store overflow");
+    const int t = nt_++;
+    int* q = &d_[8 * static_cast<std::size_t>(t)];
+    q[0] = a;
+    q[1] = b;
+    q[2] = c;
+    q[4] = q[5] = q[6] = -1;
     return t;
   }
 
   void link(int e, int f) {
-    twin_[e] = f;
-    if (f >= 0) twin_[f] = e;
+    twin(e) = f;
+    if (f >= 0) twin(f) = e;
   }
 
   // Visibility walk; valid because the triangulation is Delaunay between
   // insertions (no cycles, Edelsbrunner). The walk never leaves the hull:
   // every point is inside it. on_edge: the half-edge q lies on, else -1.
   int locate(int t, const Pt& q, int& on_edge) {
-    const long long limit = 4LL * triangles() + 16;
+    const long long limit = 4LL * nt_ + 16;
     int came = -1;  // half-edge of t we entered through: q is strictly inside it
     for (long long step = 0; step < limit; ++step) {
+      const int* tri = &d_[8 * static_cast<std::size_t>(t)];
+      const Pt* v[3] = {&p_[tri[0]], &p_[tri[1]], &p_[tri[2]]};
       int zero = -1, zeros = 0, cross = -1;
       for (int k = 0; k < 3; ++k) {
-        const int e = 3 * t + k;
+        const int e = 4 * t + k;
         if (e == came) continue;
-        const std::int64_t o = orient(p_[tv_[e]], p_[tv_[next_edge(e)]], q);
+        const std::int64_t o = orient(*v[k], *v[k == 2 ? 0 : k + 1], q);
         if (o < 0) {
-          cross = e;
+          cross = k;
           break;
         }
         if (o == 0) {
@@ -126,55 +134,55 @@ class Mesh {
         steps_ += step;
         return t;
       }
-      came = twin_[cross];
+      came = tri[4 + cross];
       if (came < 0) throw std::logic_error("delaunay: walk left the convex hull");
-      t = came / 3;
+      t = tri_of(came);
     }
     throw std::logic_error("delaunay: point location did not terminate");
   }
 
   // q strictly inside t = [a, b, c]: t -> [a, b, v], new [b, c, v], [c, a, v].
   void split_triangle(int t, int v) {
-    const int e0 = 3 * t, e1 = e0 + 1, e2 = e0 + 2;
-    const int a = tv_[e0], b = tv_[e1], c = tv_[e2];
-    const int h1 = twin_[e1], h2 = twin_[e2];
-    tv_[e2] = v;
+    const int e0 = 4 * t, e1 = e0 + 1, e2 = e0 + 2;
+    const int a = vert(e0), b = vert(e1), c = vert(e2);
+    const int h1 = twin(e1), h2 = twin(e2);
+    vert(e2) = v;
     const int t1 = add(b, c, v);
     const int t2 = add(c, a, v);
-    link(3 * t1, h1);
-    link(3 * t2, h2);
-    link(e1, 3 * t1 + 2);
-    link(3 * t1 + 1, 3 * t2 + 2);
-    link(3 * t2 + 1, e2);
+    link(4 * t1, h1);
+    link(4 * t2, h2);
+    link(e1, 4 * t1 + 2);
+    link(4 * t1 + 1, 4 * t2 + 2);
+    link(4 * t2 + 1, e2);
     stack_.push_back(e0);
-    stack_.push_back(3 * t1);
-    stack_.push_back(3 * t2);
+    stack_.push_back(4 * t1);
+    stack_.push_back(4 * t2);
   }
 
   // v strictly inside edge e = A -> B of T = [A, B, C] (and of its twin
   // f = B -> A of U = [B, A, D] if any): each side is split by split_half,
   // T -> [A, v, C] + [v, B, C], U -> [B, v, D] + [v, A, D].
   void split_edge(int e, int v) {
-    const int f = twin_[e];
+    const int f = twin(e);
     const int t2 = split_half(e, v);
     if (f < 0) return;  // hull edge: A -> v and v -> B stay hull edges
     const int u2 = split_half(f, v);
-    link(e, 3 * u2);  // A -> v with v -> A
-    link(f, 3 * t2);  // B -> v with v -> B
+    link(e, 4 * u2);  // A -> v with v -> A
+    link(f, 4 * t2);  // B -> v with v -> B
   }
 
   // The triangle [A, B, C] of half-edge e = A -> B becomes [A, v, C]; the
   // new [v, B, C] is returned (its edge v -> B left for the caller to link).
   int split_half(int e, int v) {
     const int en = next_edge(e), ep = prev_edge(e);
-    const int B = tv_[en], C = tv_[ep];
-    const int tBC = twin_[en];
-    tv_[en] = v;
+    const int B = vert(en), C = vert(ep);
+    const int tBC = twin(en);
+    vert(en) = v;
     const int t2 = add(v, B, C);
-    link(3 * t2 + 1, tBC);
-    link(3 * t2 + 2, en);
+    link(4 * t2 + 1, tBC);
+    link(4 * t2 + 2, en);
     stack_.push_back(ep);
-    stack_.push_back(3 * t2 + 1);
+    stack_.push_back(4 * t2 + 1);
     return t2;
   }
 
@@ -185,16 +193,16 @@ class Mesh {
     while (!stack_.empty()) {
       const int e = stack_.back();
       stack_.pop_back();
-      const int f = twin_[e];
+      const int f = twin(e);
       if (f < 0) continue;
       // T = [A, B, P] (e = A -> B), U = [B, A, Q] (f = B -> A).
       const int en = next_edge(e), fn = next_edge(f);
-      const int A = tv_[e], B = tv_[en], P = tv_[prev_edge(e)], Q = tv_[prev_edge(f)];
+      const int A = vert(e), B = vert(en), P = vert(prev_edge(e)), Q = vert(prev_edge(f));
       if (in_circle(p_[A], p_[B], p_[P], p_[Q]) <= 0) continue;
       // Flip A-B to P-Q: T -> [A, Q, P], U -> [B, P, Q].
-      const int tAQ = twin_[fn], tBP = twin_[en];
-      tv_[en] = Q;
-      tv_[fn] = P;
+      const int tAQ = twin(fn), tBP = twin(en);
+      vert(en) = Q;
+      vert(fn) = P;
       link(e, tAQ);
       link(f, tBP);
       link(en, fn);
@@ -209,7 +217,8 @@ class Mesh {
   }
 
   std::vector<Pt> p_;
-  std::vector<int> tv_, twin_, stack_;
+  std::vector<int> d_, stack_;
+  int nt_ = 0;
   long long flips_ = 0, steps_ = 0;
 };
 
@@ -228,6 +237,27 @@ std::vector<int> convex_hull(const std::vector<Pt>& p) {
   }
   h.resize(k > 1 ? k - 1 : k);  // the last point repeats the first
   return h;
+}
+
+// A fixed mix of the coordinates: the insertion rounds depend on the points
+// only, not on their order or on a random generator.
+inline std::uint32_t point_hash(const Pt& q) {
+  std::uint32_t h = static_cast<std::uint32_t>(q.x) * 0x9E3779B1u ^ static_cast<std::uint32_t>(q.y) * 0x85EBCA77u;
+  h ^= h >> 15;
+  h *= 0x2C1B3C6Du;
+  h ^= h >> 12;
+  h *= 0x297A2D39u;
+  h ^= h >> 15;
+  return h;
+}
+
+inline int trailing_zeros(std::uint32_t v) {  // v != 0
+  int n = 0;
+  while (!(v & 1u)) {
+    v >>= 1;
+    ++n;
+  }
+  return n;
 }
 
 }  // namespace
@@ -290,16 +320,44 @@ std::vector<Triangle> delaunay_triangulate(const std::vector<SupportPoint>& pts,
   std::vector<char> is_hull(m, 0);
   for (int v : hull) is_hull[v] = 1;
 
-  std::vector<std::int32_t> xs(m);
-  for (int v = 0; v < m; ++v) xs[v] = p[v].x;
-  Mesh mesh(std::move(p));
-  mesh.init_convex(hull);
-  // Locality hint: per 16-pixel column, a triangle made by a recent point
-  // there (on raster input: the row above).
-  std::vector<int> hint((max_x >> 4) + 1, -1);
-  int last = 0;
+  // Insertion order: rounds of a deterministic biased-randomized order
+  // (round 0 ~ 16 points, each later round doubles the density), raster
+  // order within a round. Every round then refines a triangulation already
+  // spread over the whole frame, so a point is never inserted next to a
+  // long thin fan (docs/delaunay.md).
+  int levels = 0;
+  while ((32 << levels) < m && levels < 30) ++levels;
+  std::vector<int> order;
+  order.reserve(m);
+  {
+    std::vector<std::uint8_t> round(m);
+    std::vector<int> start(levels + 2, 0);
+    for (int v = 0; v < m; ++v) {
+      const int tz = trailing_zeros(point_hash(p[v]) | (1u << levels));
+      round[v] = static_cast<std::uint8_t>(levels - tz);
+      if (!is_hull[v]) ++start[round[v] + 1];
+    }
+    for (int r = 0; r <= levels; ++r) start[r + 1] += start[r];
+    order.resize(start[levels + 1]);
+    for (int v = 0; v < m; ++v)
+      if (!is_hull[v]) order[start[round[v]]++] = v;
+  }
+  std::vector<std::int32_t> xs(m), ys(m);
   for (int v = 0; v < m; ++v) {
-    if (is_hull[v]) continue;
+    xs[v] = p[v].x;
+    ys[v] = p[v].y;
+  }
+  // A triangulation of m points with h of them on the hull has 2m - 2 - h
+  // <= 2m - 5 triangles.
+  Mesh mesh(std::move(p), 2 * m);
+  mesh.init_convex(hull);
+  // Locality hint: per 16-pixel column, a triangle made by the last point
+  // of this round there (a row above); a new round starts afresh.
+  std::vector<int> hint((max_x >> 4) + 1, -1);
+  int last = 0, prev_y = -1;
+  for (int v : order) {
+    if (ys[v] < prev_y) std::fill(hint.begin(), hint.end(), -1);  // next round
+    prev_y = ys[v];
     int& h = hint[xs[v] >> 4];
     last = mesh.insert(v, h >= 0 ? h : last);
     h = last;
@@ -309,7 +367,7 @@ std::vector<Triangle> delaunay_triangulate(const std::vector<SupportPoint>& pts,
   st.triangles = mesh.triangles();
   out.resize(st.triangles);
   for (int t = 0; t < st.triangles; ++t)
-    out[t] = {orig[mesh.vertex(3 * t)], orig[mesh.vertex(3 * t + 1)], orig[mesh.vertex(3 * t + 2)]};
+    out[t] = {orig[mesh.vertex(t, 0)], orig[mesh.vertex(t, 1)], orig[mesh.vertex(t, 2)]};
   if (stats) *stats = st;
   return out;
 }

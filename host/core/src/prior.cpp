@@ -99,11 +99,58 @@ bool triangle_covers(const SupportPoint& v0, const SupportPoint& v1, const Suppo
   return edge_includes(a, b, x, y) && edge_includes(b, c, x, y) && edge_includes(c, a, x, y);
 }
 
+namespace {
+
+// One edge's bound on the pixels of a row, tracked from row to row without
+// division. E(x, y) = ex (y - yi) - ey (x - xi) is affine: +dx per column,
+// +dy per row. A pixel passes the edge iff E >= need (need = 0 on a
+// top-left edge, 1 otherwise: SPEC §8's E > 0 or E = 0 and top-left).
+// dx > 0: the passing pixels of a row are x >= bound (a left edge);
+// dx < 0: x <= bound (a right edge); dx = 0: all or none (horizontal).
+// x is the bound clamped to [x0 - 1, x1 + 1] (the triangle's columns), so
+// following it costs at most the triangle's width per edge, plus a step per
+// row.
+struct EdgeBound {
+  std::int64_t e = 0;  // E(x, y) at the current x and row
+  std::int64_t dx = 0, dy = 0, need = 0;
+  int x = 0, x0 = 0, x1 = 0;
+
+  EdgeBound(const SupportPoint& a, const SupportPoint& b, int y, int xlo, int xhi) : x0(xlo), x1(xhi) {
+    dx = -static_cast<std::int64_t>(b.y - a.y);
+    dy = b.x - a.x;
+    need = top_left(a, b) ? 0 : 1;
+    x = std::clamp(a.x, x0, x1);
+    e = edge_fn(a, b, x, y);
+    settle();
+  }
+  void next_row() {
+    e += dy;
+    settle();
+  }
+  void settle() {
+    if (dx > 0) {  // smallest passing x, or x1 + 1 if none
+      while (e < need && x <= x1) ++x, e += dx;
+      while (x > x0 && e - dx >= need) --x, e -= dx;
+    } else if (dx < 0) {  // largest passing x, or x0 - 1 if none
+      while (e < need && x >= x0) --x, e -= dx;
+      while (x < x1 && e + dx >= need) ++x, e += dx;
+    }
+  }
+};
+
+}  // namespace
+
+// Per triangle: exact plane, then row by row the span [lo, hi] of pixels that
+// pass all three edges (EdgeBound), then along the span the prior by exact
+// quotient/remainder stepping: N(x) = 2 (A x + B y + C) + Den and
+// mu = floor(N / 2 Den), N growing by 2A per column. No division in the
+// pixel or row loops; one per triangle for the column step of mu.
 PriorStats rasterize_prior(FrameBuffer& fb, const std::vector<SupportPoint>& pts, const std::vector<Triangle>& tris,
                            int disp_num, const HostParams& h) {
   fb.clear_prior();
   PriorStats st;
   st.triangles = static_cast<int>(tris.size());
+  const std::int64_t dmax = disp_num - 1;
   for (const Triangle& t : tris) {
     const SupportPoint& v0 = pts[t[0]];
     SupportPoint v1 = pts[t[1]], v2 = pts[t[2]];
@@ -113,31 +160,39 @@ PriorStats rasterize_prior(FrameBuffer& fb, const std::vector<SupportPoint>& pts
     const Plane pl = fit_plane(v0, v1, v2);
     if (!plane_slope_ok(pl, h)) continue;
     ++st.valid_planes;
-    const int xmin = std::max(0, std::min({v0.x, v1.x, v2.x}));
-    const int xmax = std::min(fb.width - 1, std::max({v0.x, v1.x, v2.x}));
     const int ymin = std::max(0, std::min({v0.y, v1.y, v2.y}));
     const int ymax = std::min(fb.height - 1, std::max({v0.y, v1.y, v2.y}));
-    // Edge functions are affine in x: step them instead of re-evaluating.
-    const SupportPoint* e[3][2] = {{&v0, &v1}, {&v1, &v2}, {&v2, &v0}};
-    std::int64_t step[3], bias[3];
-    for (int k = 0; k < 3; ++k) {
-      step[k] = -static_cast<std::int64_t>(e[k][1]->y - e[k][0]->y);
-      bias[k] = top_left(*e[k][0], *e[k][1]) ? 0 : -1;  // E + bias >= 0  <=>  included
-    }
+    const int xmin = std::max(0, std::min({v0.x, v1.x, v2.x}));
+    const int xmax = std::min(fb.width - 1, std::max({v0.x, v1.x, v2.x}));
+    if (ymin > ymax || xmin > xmax) continue;
+    EdgeBound eb[3] = {{v0, v1, ymin, xmin, xmax}, {v1, v2, ymin, xmin, xmax}, {v2, v0, ymin, xmin, xmax}};
+    const std::int64_t d2 = 2 * pl.den;
+    const std::int64_t qa = floor_div(2 * pl.a, d2), ra = 2 * pl.a - qa * d2;  // 0 <= ra < d2
+    std::int64_t q = v0.d;  // running estimate of mu, corrected per row
     for (int y = ymin; y <= ymax; ++y) {
-      std::int64_t ev[3];
-      for (int k = 0; k < 3; ++k) ev[k] = edge_fn(*e[k][0], *e[k][1], xmin, y) + bias[k];
-      std::int64_t num = 2 * (pl.a * xmin + pl.b * y + pl.c) + pl.den;
-      const std::int64_t den2 = 2 * pl.den;
-      for (int x = xmin; x <= xmax; ++x) {
-        if (ev[0] >= 0 && ev[1] >= 0 && ev[2] >= 0) {
-          const std::int64_t mu = std::clamp<std::int64_t>(floor_div(num, den2), 0, disp_num - 1);
-          fb.set_prior(x, y, static_cast<std::int16_t>(mu));
-          ++st.pixels;
-        }
-        for (int k = 0; k < 3; ++k) ev[k] += step[k];
-        num += 2 * pl.a;
+      if (y > ymin)
+        for (auto& b : eb) b.next_row();
+      int lo = xmin, hi = xmax;
+      for (const auto& b : eb) {
+        if (b.dx > 0) lo = std::max(lo, b.x);
+        else if (b.dx < 0) hi = std::min(hi, b.x);
+        else if (b.e < b.need) hi = -1;
       }
+      if (lo > hi) continue;
+      // Exact quotient/remainder of N(lo) from the estimate q.
+      std::int64_t r = 2 * (pl.a * lo + pl.b * y + pl.c) + pl.den - q * d2;
+      while (r < 0) --q, r += d2;
+      while (r >= d2) ++q, r -= d2;
+      std::int64_t qx = q, rx = r;
+      std::uint32_t* row = &fb.words[fb.idx(0, y)];
+      for (int x = lo; x <= hi; ++x) {
+        const std::uint32_t mu = static_cast<std::uint32_t>(std::clamp<std::int64_t>(qx, 0, dmax));
+        row[x] = (row[x] & 0x0000FFFFu) | (mu << 16) | (1u << 24);
+        qx += qa;
+        rx += ra;
+        if (rx >= d2) ++qx, rx -= d2;
+      }
+      st.pixels += hi - lo + 1;
     }
   }
   return st;

@@ -1,0 +1,276 @@
+// H2 and H4 (SPEC §8): subsampling, corners, exact planes and validity,
+// round-half-up prior, the top-left fill rule, and the rasterizer checked
+// pixel by pixel against the spec's formulas.
+#include <catch2/catch.hpp>
+
+#include <random>
+
+#include "elas/delaunay.hpp"
+#include "elas/frame.hpp"
+#include "elas/prior.hpp"
+
+using namespace elas;
+
+namespace {
+
+FrameBuffer blank_frame(int w, int h, std::uint32_t fill = 0) {
+  FrameBuffer fb;
+  fb.width = w;
+  fb.height = h;
+  fb.words.assign(static_cast<std::size_t>(w) * h, fill);
+  return fb;
+}
+
+Plane plane(std::int64_t a, std::int64_t b, std::int64_t c, std::int64_t den) {
+  Plane p;
+  p.a = a;
+  p.b = b;
+  p.c = c;
+  p.den = den;
+  p.valid = true;
+  return p;
+}
+
+}  // namespace
+
+TEST_CASE("subsample keeps every K-th record from the first", "[prior]") {
+  std::vector<SupportPoint> pts;
+  for (int i = 0; i < 10; ++i) pts.push_back({i, 0, i});
+  const auto s3 = subsample(pts, 3);
+  REQUIRE(s3.size() == 4);
+  CHECK(s3[0].x == 0);
+  CHECK(s3[1].x == 3);
+  CHECK(s3[2].x == 6);
+  CHECK(s3[3].x == 9);
+  CHECK(subsample(pts, 1) == pts);
+  CHECK(subsample(pts, 10).size() == 1);
+  CHECK(subsample(pts, 11).size() == 1);
+  CHECK(subsample({}, 8).empty());
+}
+
+TEST_CASE("corners: order, nearest point's disparity, ties to the first in order", "[prior]") {
+  std::vector<SupportPoint> none;
+  add_corners(none, 100, 50);
+  CHECK(none.empty());
+
+  // (2,0) and (0,2) are both at squared distance 4 from (0,0): the first
+  // in (raster) order, (2,0), decides. (97,49) is nearest to (99,49).
+  std::vector<SupportPoint> pts{{2, 0, 7}, {0, 2, 9}, {60, 10, 20}, {97, 49, 30}};
+  add_corners(pts, 100, 50);
+  REQUIRE(pts.size() == 8);
+  CHECK(pts[4] == SupportPoint{0, 0, 7});
+  CHECK(pts[5] == SupportPoint{99, 0, 20});   // (60,10): 39^2 + 10^2 = 1621 < (97,49): 2^2 + 49^2 = 2405
+  CHECK(pts[6] == SupportPoint{0, 49, 9});    // (0,2): 47^2 = 2209 < (2,0): 4+2401
+  CHECK(pts[7] == SupportPoint{99, 49, 30});  // (97,49): 4
+  // Reversed order of the tied pair: now (0,2) comes first and wins.
+  std::vector<SupportPoint> rev{{0, 2, 9}, {2, 0, 7}};
+  add_corners(rev, 10, 10);
+  CHECK(rev[2] == SupportPoint{0, 0, 9});
+}
+
+TEST_CASE("plane: exact Den, A, B, C by Cramer's rule, Den > 0", "[prior]") {
+  // d = 10 + x + 2y through (0,0,10), (10,0,20), (0,10,30):
+  // Den = det[[0,0,1],[10,0,1],[0,10,1]] = 100, so A = 100, B = 200, C = 1000.
+  const SupportPoint p0{0, 0, 10}, p1{10, 0, 20}, p2{0, 10, 30};
+  for (const Plane& pl : {fit_plane(p0, p1, p2), fit_plane(p0, p2, p1), fit_plane(p2, p1, p0)}) {
+    CHECK(pl.valid);
+    CHECK(pl.den == 100);
+    CHECK(pl.a == 100);
+    CHECK(pl.b == 200);
+    CHECK(pl.c == 1000);
+  }
+  // Collinear: no plane.
+  CHECK_FALSE(fit_plane({0, 0, 1}, {5, 5, 2}, {9, 9, 3}).valid);
+  // Fractional slope: (0,0,0), (3,0,1), (0,7,2): a = 1/3, b = 2/7.
+  // Den = 21, A = 7, B = 6, C = 0.
+  const Plane f = fit_plane({0, 0, 0}, {3, 0, 1}, {0, 7, 2});
+  CHECK(f.den == 21);
+  CHECK(f.a == 7);
+  CHECK(f.b == 6);
+  CHECK(f.c == 0);
+}
+
+TEST_CASE("validity exactly at -0.7 and 7/17", "[prior]") {
+  const HostParams h;
+  // Den = 170: a = -0.7 is A = -119, a = 7/17 is A = 70.
+  CHECK_FALSE(plane_slope_ok(plane(-119, 0, 0, 170), h));
+  CHECK(plane_slope_ok(plane(-118, 0, 0, 170), h));
+  CHECK_FALSE(plane_slope_ok(plane(70, 0, 0, 170), h));
+  CHECK(plane_slope_ok(plane(69, 0, 0, 170), h));
+  CHECK(plane_slope_ok(plane(0, 5000, 7, 170), h));  // b does not matter
+  Plane invalid = plane(0, 0, 0, 0);
+  invalid.valid = false;
+  CHECK_FALSE(plane_slope_ok(invalid, h));
+  // From triangles: a = (d1 - d0) / 10 over (0,0) (10,0) (0,5).
+  CHECK_FALSE(plane_slope_ok(fit_plane({0, 0, 50}, {10, 0, 43}, {0, 5, 50}), h));  // -0.7
+  CHECK(plane_slope_ok(fit_plane({0, 0, 50}, {10, 0, 44}, {0, 5, 50}), h));        // -0.6
+  // a = 7/17 over (0,0) (17,0) (0,5): d1 - d0 = 7.
+  CHECK_FALSE(plane_slope_ok(fit_plane({0, 0, 50}, {17, 0, 57}, {0, 5, 50}), h));
+  CHECK(plane_slope_ok(fit_plane({0, 0, 50}, {17, 0, 56}, {0, 5, 50}), h));
+  // Thresholds are options: widen to -1 < a < 1.
+  HostParams wide;
+  wide.slope_min_num = -1;
+  wide.slope_min_den = 1;
+  wide.slope_max_num = 1;
+  wide.slope_max_den = 1;
+  CHECK(plane_slope_ok(plane(-119, 0, 0, 170), wide));
+  CHECK_FALSE(plane_slope_ok(plane(170, 0, 0, 170), wide));
+}
+
+TEST_CASE("prior value: round half up, clamped to 0..DISP_NUM-1", "[prior]") {
+  const Plane half = plane(1, 0, 0, 2);  // d = x / 2
+  CHECK(plane_prior(half, 0, 0, 128) == 0);
+  CHECK(plane_prior(half, 1, 0, 128) == 1);  // 0.5 -> 1
+  CHECK(plane_prior(half, 2, 0, 128) == 1);
+  CHECK(plane_prior(half, 3, 0, 128) == 2);  // 1.5 -> 2
+  CHECK(plane_prior(half, 1000, 0, 128) == 127);
+  const Plane third = plane(0, 1, 0, 3);  // d = y / 3
+  CHECK(plane_prior(third, 0, 1, 128) == 0);  // 0.333
+  CHECK(plane_prior(third, 0, 2, 128) == 1);  // 0.667
+  const Plane neg = plane(-1, 0, 0, 2);       // d = -x / 2
+  CHECK(plane_prior(neg, 1, 0, 128) == 0);    // -0.5 -> 0 (floor(0))
+  CHECK(plane_prior(neg, 3, 0, 128) == 0);    // -1.5 -> -1 -> clamped
+  const Plane big = plane(0, 0, 2 * 40 + 1, 2);  // 40.5 everywhere
+  CHECK(plane_prior(big, 0, 0, 41) == 40);       // 41 clamped to DISP_NUM - 1
+  CHECK(plane_prior(big, 0, 0, 64) == 41);
+}
+
+TEST_CASE("fill rule: a split square covers exactly its half-open pixel square", "[prior]") {
+  // T1 = (0,0) (4,0) (4,4): top edge and left (diagonal) edge are top-left,
+  // right edge x = 4 is not. T2 = (0,0) (4,4) (0,4): left edge x = 0 is
+  // top-left, the diagonal (a right edge here) and the bottom edge are not.
+  // So T1 gets 0 <= y <= x <= 3, T2 gets 0 <= x < y <= 3.
+  const SupportPoint a{0, 0, 5}, b{4, 0, 5}, c{4, 4, 5}, d{0, 4, 9};
+  for (int y = -1; y <= 5; ++y)
+    for (int x = -1; x <= 5; ++x) {
+      const bool in1 = triangle_covers(a, b, c, x, y), in2 = triangle_covers(a, c, d, x, y);
+      CHECK(in1 == (0 <= y && y <= x && x <= 3));
+      CHECK(triangle_covers(c, b, a, x, y) == in1);  // vertex order does not matter
+      CHECK(in2 == (0 <= x && x < y && y <= 3));
+    }
+  // Rasterized with flat planes of different values: T1 = 5, T2 = 7.
+  const std::vector<SupportPoint> pts{{0, 0, 5}, {4, 0, 5}, {4, 4, 5}, {0, 0, 7}, {4, 4, 7}, {0, 4, 7}};
+  FrameBuffer fb = blank_frame(8, 8, 0xABCDu);
+  const PriorStats st = rasterize_prior(fb, pts, {{0, 1, 2}, {3, 4, 5}}, 128, HostParams{});
+  CHECK(st.triangles == 2);
+  CHECK(st.valid_planes == 2);
+  CHECK(st.pixels == 16);
+  for (int y = 0; y < 8; ++y)
+    for (int x = 0; x < 8; ++x) {
+      const int want = (x <= 3 && y <= 3) ? (y <= x ? 5 : 7) : kNone;
+      CHECK(fb.prior(x, y) == want);
+      CHECK((fb.words[fb.idx(x, y)] & 0xFFFF) == 0xABCDu);  // L and R bytes untouched
+    }
+}
+
+TEST_CASE("rasterize_prior clears old priors and skips invalid planes", "[prior]") {
+  FrameBuffer fb = blank_frame(20, 10, 0x01FF0000u);  // prior 0xFF present everywhere
+  // Steep plane a = 1 (invalid) and a flat one.
+  const std::vector<SupportPoint> pts{{0, 0, 0}, {10, 0, 10}, {0, 9, 0}, {19, 0, 3}, {19, 9, 3}, {10, 9, 3}};
+  const PriorStats st = rasterize_prior(fb, pts, {{0, 1, 2}, {3, 4, 5}}, 128, HostParams{});
+  CHECK(st.valid_planes == 1);
+  for (int y = 0; y < 10; ++y)
+    for (int x = 0; x < 20; ++x) {
+      const bool in2 = triangle_covers(pts[3], pts[4], pts[5], x, y);
+      CHECK(fb.prior(x, y) == (in2 ? 3 : kNone));
+    }
+}
+
+TEST_CASE("random triangulations: each pixel in at most one triangle, prior = formula", "[prior]") {
+  for (unsigned seed = 0; seed < 24; ++seed) {
+    std::mt19937 rng(seed);
+    const int w = 40 + static_cast<int>(rng() % 90), h = 20 + static_cast<int>(rng() % 60);
+    const int n = 4 + static_cast<int>(rng() % 120);
+    const bool lattice = seed % 4 == 0;
+    // Points may overshoot the frame (clipping) on some seeds.
+    const int over = seed % 3 == 0 ? 6 : 0;
+    std::vector<SupportPoint> pts;
+    for (int i = 0; i < n; ++i) {
+      int x = static_cast<int>(rng() % (w + over)), y = static_cast<int>(rng() % (h + over));
+      if (lattice) x -= x % 4, y -= y % 4;
+      // Disparities spread enough to make some planes invalid and some values clamp.
+      pts.push_back({x, y, static_cast<int>(rng() % 48)});
+    }
+    const auto tris = delaunay_triangulate(pts);
+    const int disp = 40;
+    const HostParams hp;
+    FrameBuffer fb = blank_frame(w, h);
+    const PriorStats st = rasterize_prior(fb, pts, tris, disp, hp);
+    long long covered_valid = 0;
+    for (int y = 0; y < h; ++y)
+      for (int x = 0; x < w; ++x) {
+        int count = 0, owner = -1;
+        for (int t = 0; t < static_cast<int>(tris.size()); ++t)
+          if (triangle_covers(pts[tris[t][0]], pts[tris[t][1]], pts[tris[t][2]], x, y)) ++count, owner = t;
+        REQUIRE(count <= 1);
+        // Strictly inside the hull (all 8 neighbours' triangles aside): a
+        // pixel inside some triangle's interior, or on an interior edge, is
+        // covered; checked via the winding of the hull below.
+        int want = kNone;
+        if (owner >= 0) {
+          const auto& tr = tris[owner];
+          const Plane pl = fit_plane(pts[tr[0]], pts[tr[1]], pts[tr[2]]);
+          if (plane_slope_ok(pl, hp)) {
+            want = plane_prior(pl, x, y, disp);
+            ++covered_valid;
+          }
+        }
+        REQUIRE(fb.prior(x, y) == want);
+      }
+    CHECK(st.pixels == covered_valid);
+  }
+}
+
+TEST_CASE("coverage: hull interior pixels exactly once, bottom/right hull edges never", "[prior]") {
+  for (unsigned seed = 0; seed < 16; ++seed) {
+    std::mt19937 rng(100 + seed);
+    const int w = 60, h = 40;
+    std::vector<SupportPoint> pts;
+    const int n = 5 + static_cast<int>(rng() % 60);
+    for (int i = 0; i < n; ++i) pts.push_back({static_cast<int>(rng() % w), static_cast<int>(rng() % h), 1});
+    if (seed % 2) {  // a rectangle hull: axis-aligned bottom and right edges
+      pts.push_back({3, 2, 1});
+      pts.push_back({w - 4, 2, 1});
+      pts.push_back({3, h - 3, 1});
+      pts.push_back({w - 4, h - 3, 1});
+    }
+    DelaunayStats ds;
+    const auto tris = delaunay_triangulate(pts, &ds);
+    if (ds.degenerate) continue;
+    // The hull's edges from the triangulation's boundary (directed edges
+    // without a twin), orient > 0 like the triangles.
+    std::vector<std::pair<int, int>> hull_edges;
+    for (const auto& t : tris)
+      for (int k = 0; k < 3; ++k) {
+        const int a = t[k], b = t[(k + 1) % 3];
+        bool twin = false;
+        for (const auto& u : tris)
+          for (int j = 0; j < 3; ++j) twin |= (u[j] == b && u[(j + 1) % 3] == a);
+        if (!twin) hull_edges.push_back({a, b});
+      }
+    for (int y = 0; y < h; ++y)
+      for (int x = 0; x < w; ++x) {
+        int count = 0;
+        for (const auto& t : tris) count += triangle_covers(pts[t[0]], pts[t[1]], pts[t[2]], x, y);
+        bool strictly_inside = true, on_boundary = false, on_vertex = false, outside = false;
+        bool on_bottom_right = false;
+        const SupportPoint q{x, y, 0};
+        for (const auto& [a, b] : hull_edges) {
+          const std::int64_t o = orient2d(pts[a], pts[b], q);
+          if (o < 0) outside = true;
+          if (o <= 0) strictly_inside = false;
+          if (o == 0 && std::min(pts[a].x, pts[b].x) <= x && x <= std::max(pts[a].x, pts[b].x) &&
+              std::min(pts[a].y, pts[b].y) <= y && y <= std::max(pts[a].y, pts[b].y)) {
+            on_boundary = true;
+            if ((pts[a].x == x && pts[a].y == y) || (pts[b].x == x && pts[b].y == y)) on_vertex = true;
+            const int ex = pts[b].x - pts[a].x, ey = pts[b].y - pts[a].y;
+            if (!((ey == 0 && ex > 0) || ey < 0)) on_bottom_right = true;
+          }
+        }
+        if (strictly_inside) REQUIRE(count == 1);
+        if (outside && !on_boundary) REQUIRE(count == 0);
+        if (on_bottom_right) REQUIRE(count == 0);
+        if (on_boundary && !on_vertex && !on_bottom_right) REQUIRE(count == 1);
+      }
+  }
+}
