@@ -1,0 +1,443 @@
+// dense_core: the F5 datapath and its frame control (SPEC §9, §10), without
+// the register interface. One "step" per enabled cycle moves the whole
+// pipeline by one pixel: the input side consumes pixel s of the frame (or a
+// zero after a short frame, or nothing past the end), stage 0 describes the
+// census centre p = s - (rd*W + rd), and the output side emits centre p once
+// it has passed the left-right check. Steps stall (all stages together)
+// while the pixel input is empty, while the grid row of the centre is not
+// loaded, or while the output skid buffer is full.
+//
+// Stages of centre p (k = steps after stage 0):
+//   3        census of L and R (line_buffer, window_regs, census)
+//   3..Sh    XOR with the D delayed right descriptors, popcount (Lp steps)
+//   Sh-1     grid mask read, prior (delayed through block RAM), dmax
+//   Se=Sh+1  penalised cost per lane (dense_cost)
+//   Se..St   argmin, ties to the smallest d (min_tree, Lt steps)
+//   Se       LR accumulators; left result delayed to Sr = Se + D + 1
+//   Sr+1     LR verdict, DISP16 pushed into the output skid buffer
+//
+// start_i with a configuration outside SPEC §10 pulses err_config_o and
+// does not start. Error pulses: err_short/long (pixel), err_short/long_grid.
+module dense_core #(
+  parameter int unsigned MaxWidth       = 2048,
+  parameter int unsigned MaxHeight      = 2047,
+  parameter int unsigned NumDisp        = 128,
+  parameter int unsigned DenseWindow    = 5,
+  parameter int unsigned MaxGridCols    = MaxWidth / 4,
+  parameter int unsigned MaxPlaneRadius = 7,
+  parameter int unsigned DispWidth      = $clog2(NumDisp),
+  parameter int unsigned CntWidth       = 32
+) (
+  input  logic        clk_i,
+  input  logic        rst_ni,
+  // configuration (sampled at start_i)
+  input  logic        start_i,
+  input  logic [15:0] width_i,
+  input  logic [15:0] height_i,
+  input  logic [15:0] disp_num_i,
+  input  logic [7:0]  grid_size_i,
+  input  logic [7:0]  plane_radius_i,
+  input  logic [63:0] pen_i,
+  input  logic [7:0]  pen_out_i,
+  input  logic        lr_en_i,
+  input  logic [7:0]  lr_thresh_i,
+  // streams
+  input  logic        s_axis_pix_tvalid,
+  output logic        s_axis_pix_tready,
+  input  logic [31:0] s_axis_pix_tdata,
+  input  logic        s_axis_pix_tlast,
+  input  logic        s_axis_grid_tvalid,
+  output logic        s_axis_grid_tready,
+  input  logic [63:0] s_axis_grid_tdata,
+  input  logic        s_axis_grid_tlast,
+  output logic        m_axis_disp_tvalid,
+  input  logic        m_axis_disp_tready,
+  output logic [15:0] m_axis_disp_tdata,
+  output logic        m_axis_disp_tlast,
+  // status
+  output logic                busy_o,
+  output logic                done_o,          // pulse: last output beat taken
+  output logic                err_config_o,
+  output logic                err_short_o,
+  output logic                err_long_o,
+  output logic                err_short_grid_o,
+  output logic                err_long_grid_o,
+  output logic [CntWidth-1:0] cycles_o,
+  output logic [CntWidth-1:0] in_stalls_o,
+  output logic [CntWidth-1:0] out_stalls_o,
+  output logic [CntWidth-1:0] frames_o,
+  output logic [CntWidth-1:0] points_o
+);
+  // ---- derived parameters ------------------------------------------------
+  localparam int unsigned Rd        = (DenseWindow - 1) / 2;
+  localparam int unsigned Bits      = DenseWindow * DenseWindow - 1;
+  localparam int unsigned HamWidth  = $clog2(Bits + 1);
+  localparam int unsigned CostWidth = $clog2(Bits + 255 + 2);
+  localparam int unsigned XWidth    = $clog2(MaxWidth);
+  localparam int unsigned DimWidth  = 13;                       // W, H <= 4095
+  localparam int unsigned PosWidth  = 14;                       // signed centre position
+  localparam int unsigned ColWidth  = $clog2(MaxGridCols);
+  localparam int unsigned RowWidth  = 12;
+  // popcount latency (see popcount.sv): 1 + ceil(clog2(ceil(ceil(Bits/3)/3)) / 2)
+  localparam int unsigned PcAdd     = 2;
+  localparam int unsigned PcNB      = ((Bits + 2) / 3 + 2) / 3;
+  localparam int unsigned Lp        = 1 + ($clog2(PcNB) + PcAdd - 1) / PcAdd;
+  localparam int unsigned Sh        = 3 + Lp;
+  localparam int unsigned Lt        = $clog2(NumDisp);            // min_tree, 1 level per stage
+  localparam int unsigned DlDelay   = NumDisp - Lt;               // dense_delay_ram offset: St -> Sr
+  localparam int unsigned DlDepth   = 1 << $clog2(DlDelay + 1);
+  localparam int unsigned PriorDepth = 1 << $clog2(Rd * MaxWidth + Rd + Sh);
+  localparam int unsigned PriorAddr  = $clog2(PriorDepth);
+  localparam int unsigned WarmSteps  = Sh + 2 * NumDisp + 8;      // > every un-reset pipeline depth
+  localparam int unsigned MetaWidth  = 3 + DispWidth + ColWidth + RowWidth;
+
+  // ---- configuration -------------------------------------------------------
+  logic [DimWidth-1:0]  w_q, h_q;
+  logic [8:0]           dnum_q;
+  logic [6:0]           g_q;
+  logic [2:0]           radius_q;
+  logic [63:0]          pen_q;
+  logic [7:0]           pen_out_q, lr_thresh_q;
+  logic                 lr_en_q;
+  logic [PriorAddr-1:0] prior_delay_q;
+
+  logic cfg_ok, go;
+  assign cfg_ok = width_i >= 16'(DenseWindow) && width_i <= 16'(MaxWidth) &&
+                  height_i >= 16'(DenseWindow) && height_i <= 16'(MaxHeight) &&
+                  disp_num_i >= 16'd16 && disp_num_i <= 16'(NumDisp) &&
+                  grid_size_i >= 8'd4 && grid_size_i <= 8'd64 &&
+                  32'(width_i) <= 32'(MaxGridCols) * 32'(grid_size_i) &&
+                  plane_radius_i <= 8'(MaxPlaneRadius);
+
+  logic busy_q, run_q;
+  assign go           = start_i && !busy_q && cfg_ok;
+  assign err_config_o = start_i && !busy_q && !cfg_ok;
+
+  always_ff @(posedge clk_i) begin
+    if (go) begin
+      w_q           <= DimWidth'(width_i);
+      h_q           <= DimWidth'(height_i);
+      dnum_q        <= 9'(disp_num_i);
+      g_q           <= 7'(grid_size_i);
+      radius_q      <= 3'(plane_radius_i);
+      pen_q         <= pen_i;
+      pen_out_q     <= pen_out_i;
+      lr_en_q       <= lr_en_i;
+      lr_thresh_q   <= lr_thresh_i;
+      prior_delay_q <= PriorAddr'(32'(Rd) * 32'(width_i) + 32'(Rd + Sh - 2));
+    end
+  end
+
+  // ---- step control --------------------------------------------------------
+  logic adv, pix_ok, grid_ok, out_ok;
+  assign adv = run_q && pix_ok && grid_ok && out_ok;
+
+  // ---- pixel input (skid buffer, bad-frame rules) --------------------------
+  logic        pin_valid, pin_ready, pin_last;
+  logic [31:0] pin_data;
+  axis_skid_buffer #(.DataWidth(33)) u_pix_skid (
+    .clk_i, .rst_ni,
+    .s_valid_i(s_axis_pix_tvalid), .s_ready_o(s_axis_pix_tready), .s_data_i({s_axis_pix_tlast, s_axis_pix_tdata}),
+    .m_valid_o(pin_valid), .m_ready_i(pin_ready), .m_data_o({pin_last, pin_data})
+  );
+
+  logic [DimWidth-1:0] in_x_q, in_y_q;
+  logic past_end_q, short_q, drop_q;
+  logic need_pix, in_last, take_pix;
+  logic [31:0] pix;
+
+  assign need_pix  = !past_end_q && !short_q;
+  assign pix_ok    = !need_pix || (pin_valid && !drop_q);
+  assign pin_ready = drop_q || (run_q && need_pix && grid_ok && out_ok);
+  assign take_pix  = adv && need_pix;
+  assign in_last   = in_x_q == w_q - 1'b1 && in_y_q == h_q - 1'b1;
+  assign pix       = take_pix ? pin_data : 32'd0;
+  logic [6:0] pix_flags_unused;   // prior flag bits 1..7 are reserved (0)
+  assign pix_flags_unused = pix[31:25];
+  assign err_short_o = take_pix && pin_last && !in_last;
+  assign err_long_o  = take_pix && in_last && !pin_last;
+
+  always_ff @(posedge clk_i) begin
+    if (!rst_ni) begin
+      in_x_q     <= '0;
+      in_y_q     <= '0;
+      past_end_q <= 1'b1;
+      short_q    <= 1'b0;
+      drop_q     <= 1'b0;
+    end else begin
+      if (go) begin
+        in_x_q     <= '0;
+        in_y_q     <= '0;
+        past_end_q <= 1'b0;
+        short_q    <= 1'b0;
+      end else if (adv && !past_end_q) begin
+        if (in_last) past_end_q <= 1'b1;
+        if (take_pix && pin_last && !in_last) short_q <= 1'b1;
+        if (in_x_q == w_q - 1'b1) begin
+          in_x_q <= '0;
+          in_y_q <= in_y_q + 1'b1;
+        end else begin
+          in_x_q <= in_x_q + 1'b1;
+        end
+      end
+      if (take_pix && in_last && !pin_last) drop_q <= 1'b1;
+      else if (drop_q && pin_valid && pin_last) drop_q <= 1'b0;
+    end
+  end
+
+  // ---- stage 0: census centre position -------------------------------------
+  logic signed [PosWidth-1:0] cx_q, cy_q;
+  logic [6:0]          remx_q, remy_q;
+  logic [ColWidth-1:0] gx_q;
+  logic [RowWidth-1:0] gy_q;
+
+  always_ff @(posedge clk_i) begin
+    if (go) begin
+      // p = -(rd*W + rd) = (-rd-1)*W + (W - rd)
+      cx_q <= PosWidth'(width_i) - PosWidth'(Rd);
+      cy_q <= -PosWidth'(Rd + 1);
+    end else if (adv) begin
+      if (cx_q == w_s - 1) begin
+        cx_q   <= '0;
+        gx_q   <= '0;
+        remx_q <= '0;
+        cy_q   <= cy_q + 1;
+        if (cy_q == -1) begin
+          gy_q   <= '0;
+          remy_q <= '0;
+        end else if (remy_q == g_q - 1'b1) begin
+          gy_q   <= gy_q + 1'b1;
+          remy_q <= '0;
+        end else begin
+          remy_q <= remy_q + 1'b1;
+        end
+      end else begin
+        cx_q <= cx_q + 1;
+        if (remx_q == g_q - 1'b1) begin
+          gx_q   <= gx_q + 1'b1;
+          remx_q <= '0;
+        end else begin
+          remx_q <= remx_q + 1'b1;
+        end
+      end
+    end
+  end
+
+  logic emit0, last0, interior0;
+  logic signed [PosWidth-1:0] xoff0;
+  logic [DispWidth-1:0] dmax0;
+  logic signed [PosWidth-1:0] w_s, h_s, rd_s, dnum_s;
+  assign w_s       = $signed(PosWidth'(w_q));
+  assign h_s       = $signed(PosWidth'(h_q));
+  assign rd_s      = $signed(PosWidth'(Rd));
+  assign dnum_s    = $signed(PosWidth'(dnum_q));
+  assign emit0     = cy_q >= 0 && cy_q < h_s;
+  assign last0     = cx_q == w_s - 1 && cy_q == h_s - 1;
+  assign interior0 = cx_q >= rd_s && cx_q < w_s - rd_s && cy_q >= rd_s && cy_q < h_s - rd_s;
+  assign xoff0     = cx_q - rd_s;
+  assign dmax0     = (xoff0 >= dnum_s - 1) ? DispWidth'(dnum_q - 1'b1) : DispWidth'(xoff0);
+
+  logic [RowWidth-1:0] rows_loaded;
+  assign grid_ok = !emit0 || rows_loaded > gy_q;
+
+  // Stage metadata pipe 1 .. Sh-1: {emit, last, interior, dmax, gx, gy}.
+  logic [MetaWidth-1:0] meta_q [1:Sh-1];
+  always_ff @(posedge clk_i) begin
+    if (!rst_ni) begin
+      for (int k = 1; k < Sh; k++) meta_q[k] <= '0;
+    end else if (adv) begin
+      meta_q[1] <= {emit0, last0, interior0, dmax0, gx_q, gy_q};
+      for (int k = 2; k < Sh; k++) meta_q[k] <= meta_q[k-1];
+    end
+  end
+
+  logic                 emit_r, last_r, interior_r;
+  logic [DispWidth-1:0] dmax_r;
+  logic [ColWidth-1:0]  gx_r;
+  logic [RowWidth-1:0]  gy_r;
+  assign {emit_r, last_r, interior_r, dmax_r, gx_r, gy_r} = meta_q[Sh-1];
+
+  // ---- grid masks ------------------------------------------------------------
+  logic [RowWidth-1:0] read_row_q;
+  logic [NumDisp-1:0]  mask;
+  always_ff @(posedge clk_i) begin
+    if (!rst_ni || go) read_row_q <= '0;
+    else if (adv && emit_r) read_row_q <= gy_r;
+  end
+
+  dense_grid_buffer #(.NumDisp(NumDisp), .MaxGridCols(MaxGridCols), .DimWidth(DimWidth),
+                      .RowWidth(RowWidth)) u_grid (
+    .clk_i, .rst_ni,
+    .start_i(go), .width_i(w_q), .height_i(h_q), .grid_size_i(g_q),
+    .s_axis_grid_tvalid, .s_axis_grid_tready, .s_axis_grid_tdata, .s_axis_grid_tlast,
+    .read_row_i(read_row_q), .rows_loaded_o(rows_loaded),
+    .rd_en_i(adv), .rd_bank_i(gy_r[0]), .rd_col_i(gx_r), .mask_o(mask),
+    .err_short_o(err_short_grid_o), .err_long_o(err_long_grid_o)
+  );
+
+  // ---- prior: delayed to stage Sh-1 --------------------------------------------
+  logic [8:0] prior_r;   // {present, mu}
+  dense_delay_ram #(.Width(9), .Depth(PriorDepth)) u_prior_delay (
+    .clk_i, .en_i(adv), .delay_i(prior_delay_q), .data_i({pix[24], pix[23:16]}), .data_o(prior_r)
+  );
+
+  // ---- census of L and R -------------------------------------------------------
+  logic [DenseWindow*16-1:0] col_lr;
+  logic [DenseWindow*8-1:0]  col_l, col_r;
+  logic [DenseWindow*DenseWindow*8-1:0] win_l, win_r;
+  logic [Bits-1:0] desc_l, desc_r;
+
+  line_buffer #(.DataWidth(16), .Rows(DenseWindow - 1), .Depth(MaxWidth)) u_lines (
+    .clk_i, .en_i(adv), .addr_i(XWidth'(in_x_q)), .data_i(pix[15:0]), .col_o(col_lr)
+  );
+  always_comb begin
+    for (int k = 0; k < DenseWindow; k++) begin
+      col_l[k*8 +: 8] = col_lr[k*16 +: 8];
+      col_r[k*8 +: 8] = col_lr[k*16 + 8 +: 8];
+    end
+  end
+  window_regs #(.DataWidth(8), .Rows(DenseWindow), .Cols(DenseWindow)) u_win_l (
+    .clk_i, .en_i(adv), .col_i(col_l), .win_o(win_l));
+  window_regs #(.DataWidth(8), .Rows(DenseWindow), .Cols(DenseWindow)) u_win_r (
+    .clk_i, .en_i(adv), .col_i(col_r), .win_o(win_r));
+  census #(.Window(DenseWindow)) u_census_l (.clk_i, .en_i(adv), .win_i(win_l), .desc_o(desc_l));
+  census #(.Window(DenseWindow)) u_census_r (.clk_i, .en_i(adv), .win_i(win_r), .desc_o(desc_r));
+
+  // ---- Hamming lanes: cR(p - d) for d = 1 .. D-1 from a shift register -------
+  logic [(NumDisp-1)*Bits-1:0] rsh_q;
+  always_ff @(posedge clk_i) begin
+    if (adv) rsh_q <= {rsh_q[(NumDisp-2)*Bits-1:0], desc_r};
+  end
+
+  logic [NumDisp*HamWidth-1:0] ham;
+  for (genvar d = 0; d < NumDisp; d++) begin : g_ham
+    logic [Bits-1:0] right;
+    logic            user_unused;
+    if (d == 0) begin : g_d0
+      assign right = desc_r;
+    end else begin : g_dn
+      assign right = rsh_q[(d-1)*Bits +: Bits];
+    end
+    popcount #(.Width(Bits), .AddLevels(PcAdd), .UserWidth(1)) u_pc (
+      .clk_i, .en_i(adv), .bits_i(desc_l ^ right), .user_i(1'b0),
+      .count_o(ham[d*HamWidth +: HamWidth]), .user_o(user_unused));
+  end
+
+  // ---- costs ---------------------------------------------------------------------
+  logic [NumDisp*CostWidth-1:0] cost;
+  dense_cost #(.NumDisp(NumDisp), .HamWidth(HamWidth), .CostWidth(CostWidth)) u_cost (
+    .clk_i, .en_i(adv),
+    .mu_i(prior_r[7:0]), .mu_valid_i(prior_r[8]), .dmax_i(dmax_r), .interior_i(interior_r),
+    .plane_radius_i(radius_q), .pen_i(pen_q), .pen_out_i(pen_out_q),
+    .ham_i(ham), .mask_i(mask), .cost_o(cost)
+  );
+
+  // {emit, last} from Sh-1 to Se alongside the costs.
+  logic [1:0] side_h_q, side_e_q;
+  always_ff @(posedge clk_i) begin
+    if (!rst_ni) begin
+      side_h_q <= '0;
+      side_e_q <= '0;
+    end else if (adv) begin
+      side_h_q <= {emit_r, last_r};
+      side_e_q <= side_h_q;
+    end
+  end
+
+  // ---- argmin (left result) ------------------------------------------------------
+  logic                  tree_valid_unused;
+  logic [CostWidth-1:0]  tree_min;
+  logic [DispWidth-1:0]  tree_idx;
+  logic [1:0]            tree_side;
+  logic [NumDisp-1:0]    tap_valid_unused;
+  logic [NumDisp*CostWidth-1:0] tap_min_unused;
+  min_tree #(.Lanes(NumDisp), .ValWidth(CostWidth), .UserWidth(2), .LevelsPerStage(1)) u_tree (
+    .clk_i, .en_i(adv), .valid_i('1), .val_i(cost), .user_i(side_e_q),
+    .valid_o(tree_valid_unused), .min_o(tree_min), .idx_o(tree_idx), .user_o(tree_side),
+    .tap_valid_o(tap_valid_unused), .tap_min_o(tap_min_unused)
+  );
+
+  // Left result delayed to Sr: {valid, dL, emit, last}.
+  logic [DispWidth+2:0] dl_r;
+  dense_delay_ram #(.Width(DispWidth + 3), .Depth(DlDepth)) u_dl_delay (
+    .clk_i, .en_i(adv), .delay_i($clog2(DlDepth)'(DlDelay)),
+    .data_i({tree_min != '1, tree_idx, tree_side}), .data_o(dl_r)
+  );
+
+  // ---- left-right check ----------------------------------------------------------
+  logic                 lr_ok;
+  logic [DispWidth-1:0] lr_disp;
+  logic [1:0]           lr_side;
+  dense_lr_check #(.NumDisp(NumDisp), .CostWidth(CostWidth), .UserWidth(2)) u_lr (
+    .clk_i, .en_i(adv), .lr_en_i(lr_en_q), .lr_thresh_i(lr_thresh_q), .cost_i(cost),
+    .dl_valid_i(dl_r[DispWidth+2]), .dl_i(dl_r[DispWidth+1:2]), .user_i(dl_r[1:0]),
+    .ok_o(lr_ok), .disp_o(lr_disp), .user_o(lr_side)
+  );
+
+  // The delay RAM and the un-reset stages hold stale beats after reset.
+  logic [$clog2(WarmSteps+1)-1:0] warm_q;
+  logic warm;
+  assign warm = warm_q == ($clog2(WarmSteps+1))'(WarmSteps);
+  always_ff @(posedge clk_i) begin
+    if (!rst_ni) warm_q <= '0;
+    else if (adv && !warm) warm_q <= warm_q + 1'b1;
+  end
+
+  // ---- output --------------------------------------------------------------------
+  logic        push, out_last;
+  logic [15:0] out_word;
+  assign push     = adv && warm && lr_side[1];
+  assign out_last = lr_side[0];
+  assign out_word = lr_ok ? 16'({lr_disp, 4'b0000}) : 16'hFFFF;
+
+  axis_skid_buffer #(.DataWidth(17)) u_out_skid (
+    .clk_i, .rst_ni,
+    .s_valid_i(push), .s_ready_o(out_ok), .s_data_i({out_last, out_word}),
+    .m_valid_o(m_axis_disp_tvalid), .m_ready_i(m_axis_disp_tready), .m_data_o({m_axis_disp_tlast, m_axis_disp_tdata})
+  );
+
+  // ---- frame state and counters -------------------------------------------------
+  logic frame_end;
+  assign frame_end = busy_q && !run_q && m_axis_disp_tvalid && m_axis_disp_tready && m_axis_disp_tlast;
+  assign busy_o    = busy_q;
+  assign done_o    = frame_end;
+
+  always_ff @(posedge clk_i) begin
+    if (!rst_ni) begin
+      busy_q       <= 1'b0;
+      run_q        <= 1'b0;
+      cycles_o     <= '0;
+      in_stalls_o  <= '0;
+      out_stalls_o <= '0;
+      frames_o     <= '0;
+      points_o     <= '0;
+    end else begin
+      if (go) begin
+        busy_q       <= 1'b1;
+        run_q        <= 1'b1;
+        cycles_o     <= '0;
+        in_stalls_o  <= '0;
+        out_stalls_o <= '0;
+        points_o     <= '0;
+      end else begin
+        if (push && out_last) run_q <= 1'b0;
+        if (frame_end) begin
+          busy_q   <= 1'b0;
+          frames_o <= frames_o + 1'b1;
+        end
+        if (busy_q) cycles_o <= cycles_o + 1'b1;
+        if (run_q && out_ok && !(pix_ok && grid_ok)) in_stalls_o <= in_stalls_o + 1'b1;
+        if (busy_q && m_axis_disp_tvalid && !m_axis_disp_tready) out_stalls_o <= out_stalls_o + 1'b1;
+        if (push && lr_ok) points_o <= points_o + 1'b1;
+      end
+    end
+  end
+
+`ifndef SYNTHESIS
+  a_out_valid_held : assert property (@(posedge clk_i) disable iff (!rst_ni)
+    m_axis_disp_tvalid && !m_axis_disp_tready |=> m_axis_disp_tvalid);
+  a_out_stable : assert property (@(posedge clk_i) disable iff (!rst_ni)
+    m_axis_disp_tvalid && !m_axis_disp_tready |=> $stable({m_axis_disp_tlast, m_axis_disp_tdata}));
+  a_push_room : assert property (@(posedge clk_i) disable iff (!rst_ni) push |-> out_ok);
+`endif
+endmodule

@@ -1,0 +1,82 @@
+// dense_cost: candidate set and penalised cost of every disparity lane
+// (SPEC §9): candidate iff d <= dmax and (|d - mu| <= PLANE_RADIUS with a
+// prior, or mask bit d); E = Hamming + PEN[|d - mu|] in the band, + PEN_OUT
+// outside it; non-candidates carry the all-ones cost (larger than any real
+// cost: CostWidth leaves room above Bits + 255).
+//
+// The penalty needs no per-lane table look-up: |d - mu| <= 7 is decided per
+// lane, and inside that range d - mu is fixed by (d - mu) mod 16, so one
+// shared 16-entry table rotated by mu[3:0] (entry c serves all lanes with
+// d % 16 = c) gives both the band test and the penalty.
+//
+// Parameters: NumDisp (D); HamWidth — bits of a Hamming distance;
+//             CostWidth — bits of a cost.
+// Timing:     the pixel inputs (mu_*, dmax_i, interior_i) are presented one
+//             enabled step before ham_i/mask_i; cost_o is registered one
+//             step after ham_i. Lane d at [d*CostWidth +: CostWidth].
+// No reset (pure datapath).
+module dense_cost #(
+  parameter int unsigned NumDisp   = 128,
+  parameter int unsigned HamWidth  = 5,
+  parameter int unsigned CostWidth = 9,
+  parameter int unsigned DispWidth = $clog2(NumDisp)
+) (
+  input  logic                          clk_i,
+  input  logic                          en_i,
+  // step k
+  input  logic [7:0]                    mu_i,
+  input  logic                          mu_valid_i,
+  input  logic [DispWidth-1:0]          dmax_i,
+  input  logic                          interior_i,
+  input  logic [2:0]                    plane_radius_i,
+  input  logic [63:0]                   pen_i,       // PEN[i] at [8i +: 8]
+  input  logic [7:0]                    pen_out_i,
+  // step k + 1
+  input  logic [NumDisp*HamWidth-1:0]   ham_i,
+  input  logic [NumDisp-1:0]            mask_i,
+  // step k + 2
+  output logic [NumDisp*CostWidth-1:0]  cost_o
+);
+  logic [NumDisp-1:0] near_d, near_q;   // prior present and |d - mu| <= 7
+  logic [NumDisp-1:0] le_d, le_q;       // interior and d <= dmax
+  logic [15:0]        band_d, band_q;   // rotated: |off| <= PLANE_RADIUS
+  logic [127:0]       pen_d, pen_q;     // rotated: penalty for d % 16 = c
+
+  logic [3:0] off_m, off_a;
+
+  always_comb begin
+    off_m = '0;
+    off_a = '0;
+    for (int c = 0; c < 16; c++) begin
+      off_m = 4'(c) - mu_i[3:0];                // (d - mu) mod 16
+      off_a = off_m[3] ? 4'd0 - off_m : off_m;  // |d - mu| when |d - mu| <= 7
+      band_d[c] = !off_a[3] && off_a[2:0] <= plane_radius_i;
+      pen_d[8*c +: 8] = band_d[c] ? pen_i[8*off_a[2:0] +: 8] : pen_out_i;
+    end
+    for (int d = 0; d < NumDisp; d++) begin
+      near_d[d] = mu_valid_i && 10'(d) <= 10'(mu_i) + 10'd7 && 10'(mu_i) <= 10'(d) + 10'd7;
+      le_d[d]   = interior_i && DispWidth'(d) <= dmax_i;
+    end
+  end
+
+  always_ff @(posedge clk_i) begin
+    if (en_i) begin
+      near_q <= near_d;
+      le_q   <= le_d;
+      band_q <= band_d;
+      pen_q  <= pen_d;
+    end
+  end
+
+  for (genvar d = 0; d < NumDisp; d++) begin : g_lane
+    logic                 cand;
+    logic [7:0]           pen;
+    logic [CostWidth-1:0] cost_q;
+    assign cand = le_q[d] && ((near_q[d] && band_q[d % 16]) || mask_i[d]);
+    assign pen  = near_q[d] ? pen_q[8*(d % 16) +: 8] : pen_out_i;
+    always_ff @(posedge clk_i) begin
+      if (en_i) cost_q <= cand ? CostWidth'(ham_i[d*HamWidth +: HamWidth]) + CostWidth'(pen) : '1;
+    end
+    assign cost_o[d*CostWidth +: CostWidth] = cost_q;
+  end
+endmodule

@@ -1,0 +1,89 @@
+// dense_lr_check: the one-pass left-right check of SPEC §9 over the costs of
+// the left matcher, without a second Hamming array.
+//
+// A shift array of NumDisp (cost, d) accumulators: after the costs of left
+// pixel x, slot j holds the best (smallest cost, ties to the smallest d) of
+// E(x', x' - xr) over x' = xr .. x for right pixel xr = x - j; slot 0 restarts
+// with E(x, 0), slot j takes slot j-1 and E(x, j). Slot D-1 is then final:
+// dR(x - D + 1). Pixels continue across rows and frames as one stream, which
+// is safe because a lane that would mix rows (d > x - rd) is never a
+// candidate, so its cost is the all-ones "none". The finished dR values go
+// into a ring (2D entries, block/LUT RAM); the left result arrives D+1 steps
+// after its costs (delayed by the caller) and reads dR(x - dL) from the ring.
+//
+// Parameters: NumDisp (D); CostWidth; UserWidth — side band carried with the
+//             left result.
+// Timing:     cost_i at step k (lane d at [d*CostWidth +: CostWidth], all ones
+//             = not a candidate); the left result of the pixel whose costs
+//             came at step k must be presented at step k + D + 1; its
+//             verdict comes one step later (ok_o, disp_o, user_o).
+// No reset (pure datapath: stale entries only ever meet non-candidates).
+module dense_lr_check #(
+  parameter int unsigned NumDisp   = 128,
+  parameter int unsigned CostWidth = 9,
+  parameter int unsigned UserWidth = 1,
+  parameter int unsigned DispWidth = $clog2(NumDisp)
+) (
+  input  logic                          clk_i,
+  input  logic                          en_i,
+  input  logic                          lr_en_i,
+  input  logic [7:0]                    lr_thresh_i,
+  input  logic [NumDisp*CostWidth-1:0]  cost_i,
+  input  logic                          dl_valid_i,
+  input  logic [DispWidth-1:0]          dl_i,
+  input  logic [UserWidth-1:0]          user_i,
+  output logic                          ok_o,       // dL valid and passes the check
+  output logic [DispWidth-1:0]          disp_o,     // dL
+  output logic [UserWidth-1:0]          user_o
+);
+  localparam int unsigned RingAddr = $clog2(2 * NumDisp);
+
+  logic [NumDisp*CostWidth-1:0] acc_cost_q;
+  logic [NumDisp*DispWidth-1:0] acc_d_q;
+
+  // Slot 0 starts a new right pixel; slot j keeps the older (smaller d)
+  // entry on a tie.
+  always_ff @(posedge clk_i) begin
+    if (en_i) begin
+      acc_cost_q[0 +: CostWidth] <= cost_i[0 +: CostWidth];
+      acc_d_q[0 +: DispWidth]    <= '0;
+      for (int j = 1; j < NumDisp; j++) begin
+        if (cost_i[j*CostWidth +: CostWidth] < acc_cost_q[(j-1)*CostWidth +: CostWidth]) begin
+          acc_cost_q[j*CostWidth +: CostWidth] <= cost_i[j*CostWidth +: CostWidth];
+          acc_d_q[j*DispWidth +: DispWidth]    <= DispWidth'(j);
+        end else begin
+          acc_cost_q[j*CostWidth +: CostWidth] <= acc_cost_q[(j-1)*CostWidth +: CostWidth];
+          acc_d_q[j*DispWidth +: DispWidth]    <= acc_d_q[(j-1)*DispWidth +: DispWidth];
+        end
+      end
+    end
+  end
+
+  // Finished right results: {present, dR}.
+  logic [DispWidth:0]  ring [0:(1 << RingAddr)-1];
+  logic [RingAddr-1:0] wr_q;   // free running: only differences matter
+  logic [DispWidth:0]  dr_q;
+  logic                dl_valid_q;
+  logic [DispWidth-1:0] dl_q;
+  logic [UserWidth-1:0] user_q;
+  logic                 last_slot_present;
+
+  assign last_slot_present = acc_cost_q[(NumDisp-1)*CostWidth +: CostWidth] != '1;
+
+  always_ff @(posedge clk_i) begin
+    if (en_i) begin
+      ring[wr_q] <= {last_slot_present, acc_d_q[(NumDisp-1)*DispWidth +: DispWidth]};
+      dr_q       <= ring[wr_q - RingAddr'(1) - RingAddr'(dl_i)];
+      wr_q       <= wr_q + 1'b1;
+      dl_valid_q <= dl_valid_i;
+      dl_q       <= dl_i;
+      user_q     <= user_i;
+    end
+  end
+
+  logic [DispWidth-1:0] diff;
+  assign diff   = dr_q[DispWidth-1:0] >= dl_q ? dr_q[DispWidth-1:0] - dl_q : dl_q - dr_q[DispWidth-1:0];
+  assign ok_o   = dl_valid_q && (!lr_en_i || (dr_q[DispWidth] && 9'(diff) <= 9'(lr_thresh_i)));
+  assign disp_o = dl_q;
+  assign user_o = user_q;
+endmodule

@@ -1,0 +1,188 @@
+// elas_dense: the dense accelerator (SPEC §9, §10) — dense_core behind the
+// AXI4-Lite register map of elas_regmap_pkg (common block + dense block),
+// with a level interrupt irq_o = |(STATUS & IRQ_EN).
+//
+// Parameters: MaxWidth (power of two), MaxHeight, NumDisp (D), DenseWindow
+//             (odd, 3..9), MaxGridCols (cells per row the grid buffer
+//             holds), MaxPlaneRadius (<= 7).
+// Registers hold 16 bits (WIDTH, HEIGHT, DISP_NUM) or 8 bits (the others);
+// higher bits of a write are ignored and read back as 0. docs/registers.md.
+module elas_dense #(
+  parameter int unsigned MaxWidth       = 2048,
+  parameter int unsigned MaxHeight      = 2047,
+  parameter int unsigned NumDisp        = 128,
+  parameter int unsigned DenseWindow    = 5,
+  parameter int unsigned MaxGridCols    = MaxWidth / 4,
+  parameter int unsigned MaxPlaneRadius = 7
+) (
+  input  logic        clk_i,
+  input  logic        rst_ni,
+  // AXI4-Lite control
+  input  logic [7:0]  s_axi_awaddr,
+  input  logic        s_axi_awvalid,
+  output logic        s_axi_awready,
+  input  logic [31:0] s_axi_wdata,
+  input  logic [3:0]  s_axi_wstrb,
+  input  logic        s_axi_wvalid,
+  output logic        s_axi_wready,
+  output logic [1:0]  s_axi_bresp,
+  output logic        s_axi_bvalid,
+  input  logic        s_axi_bready,
+  input  logic [7:0]  s_axi_araddr,
+  input  logic        s_axi_arvalid,
+  output logic        s_axi_arready,
+  output logic [31:0] s_axi_rdata,
+  output logic [1:0]  s_axi_rresp,
+  output logic        s_axi_rvalid,
+  input  logic        s_axi_rready,
+  // streams
+  input  logic        s_axis_pix_tvalid,
+  output logic        s_axis_pix_tready,
+  input  logic [31:0] s_axis_pix_tdata,
+  input  logic        s_axis_pix_tlast,
+  input  logic        s_axis_grid_tvalid,
+  output logic        s_axis_grid_tready,
+  input  logic [63:0] s_axis_grid_tdata,
+  input  logic        s_axis_grid_tlast,
+  output logic        m_axis_disp_tvalid,
+  input  logic        m_axis_disp_tready,
+  output logic [15:0] m_axis_disp_tdata,
+  output logic        m_axis_disp_tlast,
+  output logic        irq_o
+);
+  // SPEC §9 default penalties for this window: R[i] = R0[i] * Wd^2 / 25.
+  function automatic logic [7:0] reward(input int unsigned i);
+    int unsigned r0;
+    case (i)
+      0: r0 = 16;
+      1: r0 = 11;
+      2: r0 = 7;
+      3: r0 = 3;
+      4: r0 = 1;
+      default: r0 = 0;
+    endcase
+    reward = 8'(r0 * DenseWindow * DenseWindow / 25);
+  endfunction
+
+  // ---- register bus ----------------------------------------------------------
+  logic        wr;
+  logic [7:0]  wr_addr, rd_addr;
+  logic [31:0] wr_data, rd_data;
+  logic [3:0]  strb_unused;
+  logic        rd_unused;            // reads have no side effects
+  logic [15:0] wr_data_hi_unused;    // no register holds more than 16 bits
+  assign wr_data_hi_unused = wr_data[31:16];
+
+  axil_slave #(.AddrWidth(8)) u_axil (
+    .clk_i, .rst_ni, .s_axi_awaddr, .s_axi_awvalid, .s_axi_awready, .s_axi_wdata, .s_axi_wstrb,
+    .s_axi_wvalid, .s_axi_wready, .s_axi_bresp, .s_axi_bvalid, .s_axi_bready, .s_axi_araddr,
+    .s_axi_arvalid, .s_axi_arready, .s_axi_rdata, .s_axi_rresp, .s_axi_rvalid, .s_axi_rready,
+    .wr_o(wr), .wr_addr_o(wr_addr), .wr_data_o(wr_data), .wr_strb_o(strb_unused),
+    .rd_o(rd_unused), .rd_addr_o(rd_addr), .rd_data_i(rd_data));
+
+  logic [15:0] width_q, height_q, disp_num_q;
+  logic [7:0]  grid_size_q, radius_q, pen_out_q, lr_thresh_q;
+  logic        lr_en_q;
+  logic [63:0] pen_q;
+  logic [6:1]  status_q;
+  logic [6:0]  irq_en_q;
+  logic        start;
+
+  logic        busy, done, err_config, err_short, err_long, err_short_grid, err_long_grid;
+  logic [31:0] cycles, in_stalls, out_stalls, frames, points;
+  logic [6:1]  status_set;
+
+  assign start      = wr && wr_addr == 8'(elas_regmap_pkg::REG_CTRL) && wr_data[0];
+  assign status_set = {err_long_grid, err_short_grid, err_long, err_short, err_config, done};
+
+  always_ff @(posedge clk_i) begin
+    if (!rst_ni) begin
+      width_q     <= '0;
+      height_q    <= '0;
+      disp_num_q  <= 16'(NumDisp);
+      grid_size_q <= 8'd20;
+      radius_q    <= 8'd4;
+      lr_en_q     <= 1'b1;
+      lr_thresh_q <= '0;
+      pen_out_q   <= reward(0);
+      for (int i = 0; i < 8; i++) pen_q[8*i +: 8] <= reward(0) - reward(i);
+      status_q    <= '0;
+      irq_en_q    <= '0;
+    end else begin
+      if (wr) begin
+        case (wr_addr)
+          8'(elas_regmap_pkg::REG_WIDTH):        width_q     <= wr_data[15:0];
+          8'(elas_regmap_pkg::REG_HEIGHT):       height_q    <= wr_data[15:0];
+          8'(elas_regmap_pkg::REG_DISP_NUM):     disp_num_q  <= wr_data[15:0];
+          8'(elas_regmap_pkg::REG_IRQ_EN):       irq_en_q    <= wr_data[6:0];
+          8'(elas_regmap_pkg::REG_GRID_SIZE):    grid_size_q <= wr_data[7:0];
+          8'(elas_regmap_pkg::REG_PLANE_RADIUS): radius_q    <= wr_data[7:0];
+          8'(elas_regmap_pkg::REG_PEN_OUT):      pen_out_q   <= wr_data[7:0];
+          8'(elas_regmap_pkg::REG_LR_EN):        lr_en_q     <= wr_data[0];
+          8'(elas_regmap_pkg::REG_LR_THRESH):    lr_thresh_q <= wr_data[7:0];
+          default: ;
+        endcase
+        for (int i = 0; i < 8; i++)
+          if (wr_addr == 8'(elas_regmap_pkg::REG_PEN0 + 4 * i)) pen_q[8*i +: 8] <= wr_data[7:0];
+      end
+      // W1C; a new event in the same cycle wins.
+      status_q <= (status_q & ~((wr && wr_addr == 8'(elas_regmap_pkg::REG_STATUS)) ? wr_data[6:1] : 6'd0))
+                  | status_set;
+    end
+  end
+
+  always_comb begin
+    rd_data = '0;
+    case (rd_addr)
+      8'(elas_regmap_pkg::REG_ID):           rd_data = elas_regmap_pkg::ID_DENSE;
+      8'(elas_regmap_pkg::REG_VERSION):      rd_data = elas_regmap_pkg::VERSION;
+      8'(elas_regmap_pkg::REG_MAX_WIDTH):    rd_data = MaxWidth;
+      8'(elas_regmap_pkg::REG_MAX_HEIGHT):   rd_data = MaxHeight;
+      8'(elas_regmap_pkg::REG_NUM_DISP):     rd_data = NumDisp;
+      8'(elas_regmap_pkg::REG_WINDOW):       rd_data = DenseWindow;
+      8'(elas_regmap_pkg::REG_PARAM_A):      rd_data = MaxGridCols;
+      8'(elas_regmap_pkg::REG_PARAM_B):      rd_data = MaxPlaneRadius;
+      8'(elas_regmap_pkg::REG_STATUS):       rd_data = 32'({status_q, busy});
+      8'(elas_regmap_pkg::REG_IRQ_EN):       rd_data = 32'(irq_en_q);
+      8'(elas_regmap_pkg::REG_WIDTH):        rd_data = 32'(width_q);
+      8'(elas_regmap_pkg::REG_HEIGHT):       rd_data = 32'(height_q);
+      8'(elas_regmap_pkg::REG_DISP_NUM):     rd_data = 32'(disp_num_q);
+      8'(elas_regmap_pkg::REG_CYCLES):       rd_data = cycles;
+      8'(elas_regmap_pkg::REG_IN_STALLS):    rd_data = in_stalls;
+      8'(elas_regmap_pkg::REG_OUT_STALLS):   rd_data = out_stalls;
+      8'(elas_regmap_pkg::REG_FRAMES):       rd_data = frames;
+      8'(elas_regmap_pkg::REG_POINTS):       rd_data = points;
+      8'(elas_regmap_pkg::REG_GRID_SIZE):    rd_data = 32'(grid_size_q);
+      8'(elas_regmap_pkg::REG_PLANE_RADIUS): rd_data = 32'(radius_q);
+      8'(elas_regmap_pkg::REG_PEN_OUT):      rd_data = 32'(pen_out_q);
+      8'(elas_regmap_pkg::REG_LR_EN):        rd_data = 32'(lr_en_q);
+      8'(elas_regmap_pkg::REG_LR_THRESH):    rd_data = 32'(lr_thresh_q);
+      default: begin
+        for (int i = 0; i < 8; i++)
+          if (rd_addr == 8'(elas_regmap_pkg::REG_PEN0 + 4 * i)) rd_data = 32'(pen_q[8*i +: 8]);
+      end
+    endcase
+  end
+
+  logic irq_q;
+  always_ff @(posedge clk_i) begin
+    if (!rst_ni) irq_q <= 1'b0;
+    else         irq_q <= |({status_q, busy} & irq_en_q);
+  end
+  assign irq_o = irq_q;
+
+  // ---- core --------------------------------------------------------------------
+  dense_core #(.MaxWidth(MaxWidth), .MaxHeight(MaxHeight), .NumDisp(NumDisp), .DenseWindow(DenseWindow),
+               .MaxGridCols(MaxGridCols), .MaxPlaneRadius(MaxPlaneRadius)) u_core (
+    .clk_i, .rst_ni,
+    .start_i(start), .width_i(width_q), .height_i(height_q), .disp_num_i(disp_num_q),
+    .grid_size_i(grid_size_q), .plane_radius_i(radius_q), .pen_i(pen_q), .pen_out_i(pen_out_q),
+    .lr_en_i(lr_en_q), .lr_thresh_i(lr_thresh_q),
+    .s_axis_pix_tvalid, .s_axis_pix_tready, .s_axis_pix_tdata, .s_axis_pix_tlast,
+    .s_axis_grid_tvalid, .s_axis_grid_tready, .s_axis_grid_tdata, .s_axis_grid_tlast,
+    .m_axis_disp_tvalid, .m_axis_disp_tready, .m_axis_disp_tdata, .m_axis_disp_tlast,
+    .busy_o(busy), .done_o(done), .err_config_o(err_config), .err_short_o(err_short), .err_long_o(err_long),
+    .err_short_grid_o(err_short_grid), .err_long_grid_o(err_long_grid),
+    .cycles_o(cycles), .in_stalls_o(in_stalls), .out_stalls_o(out_stalls), .frames_o(frames), .points_o(points)
+  );
+endmodule
