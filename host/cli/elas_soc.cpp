@@ -40,6 +40,7 @@ struct MatchOptions {
   double gt_scale = 0;
   bool lr_off = false;
   std::string pen;
+  elas::EvalOptions eval;
 };
 
 json eval_json(const elas::EvalResult& e) {
@@ -139,14 +140,14 @@ int run_match(MatchOptions& o, elas::PipelineParams& p) {
   in.right = &right;
   in.prior_override = prior ? &*prior : nullptr;
   // H3 triangulator
-  // TRIANGULATOR-PENDING in.triangulate = [](const std::vector<elas::SupportPoint>& pts) { return elas::delaunay_triangulate(pts); };
+  in.triangulate = [](const std::vector<elas::SupportPoint>& pts) { return elas::delaunay_triangulate(pts); };
 
   fmt::print("elas-soc match: {}x{}, D = {}, backend {}, {} thread(s)\n", left.width, left.height,
              p.synth.num_disp, o.backend, elas::resolve_threads(p.threads));
   const elas::PipelineResult r = elas::run_pipeline(in, p);
 
   std::optional<elas::EvalResult> ev;
-  if (gt) ev = elas::evaluate(elas::disparity_of(r.dense.disp, r.width, r.height), *gt);
+  if (gt) ev = elas::evaluate(elas::disparity_of(r.dense.disp, r.width, r.height), *gt, o.eval);
 
   // Outputs only after everything succeeded.
   auto parent_dirs = [](const std::string& f) {
@@ -206,13 +207,14 @@ int run_match(MatchOptions& o, elas::PipelineParams& p) {
   return 0;
 }
 
-int run_eval(const std::string& disp_path, const std::string& gt_path, double gt_scale, bool as_json) {
+int run_eval(const std::string& disp_path, const std::string& gt_path, double gt_scale, bool as_json,
+             const elas::EvalOptions& opt) {
   const elas::Image<float> kitti = elas::read_kitti_disparity(disp_path);
   elas::Image<float> disp(kitti.width, kitti.height, -1.f);
   for (std::size_t i = 0; i < kitti.size(); ++i)
     if (kitti.px[i] > 0) disp.px[i] = kitti.px[i];
   const elas::Image<float> gt = load_gt(gt_path, gt_scale, 1.0, disp.width, disp.height);
-  const elas::EvalResult e = elas::evaluate(disp, gt);
+  const elas::EvalResult e = elas::evaluate(disp, gt, opt);
   if (as_json)
     fmt::print("{}\n", eval_json(e).dump(2));
   else
@@ -264,6 +266,8 @@ int main(int argc, char** argv) {
   m->add_option("--color", o.color, "also write a colour-mapped disparity PNG");
   m->add_option("--gt", o.gt, "ground truth to evaluate against (KITTI 16-bit PNG, Middlebury 8-bit PNG/PGM, PFM)");
   m->add_option("--gt-scale", o.gt_scale, "GT value per pixel of disparity (default: 256 for 16-bit, 1 for 8-bit/PFM)");
+  m->add_flag("--no-column-fill", [&o](std::int64_t) { o.eval.column_fill = false; },
+              "evaluation: leave rows without any estimate empty (bad), as SPEC §12's figures do");
   m->add_option("--report", o.report, "write stage times, counts and errors as JSON");
   m->add_option("--threads", p.threads, "worker threads (0 = all cores)")->capture_default_str();
   m->add_flag("--grid-only", p.grid_only, "no triangulation: prior NONE everywhere");
@@ -295,6 +299,9 @@ int main(int argc, char** argv) {
   e->add_option("GT", e_gt, "ground truth")->required();
   e->add_option("--gt-scale", e_scale, "GT value per pixel of disparity (default: 256 for 16-bit, 1 for 8-bit/PFM)");
   e->add_flag("--json", e_json, "print JSON");
+  elas::EvalOptions e_opt;
+  e->add_flag("--no-column-fill", [&e_opt](std::int64_t) { e_opt.column_fill = false; },
+              "leave rows without any estimate empty (bad), as SPEC §12's figures do");
 
   // ---- synth ----
   std::string s_out;
@@ -314,7 +321,7 @@ int main(int argc, char** argv) {
   }
   try {
     if (*m) return run_match(o, p);
-    if (*e) return run_eval(e_disp, e_gt, e_scale, e_json);
+    if (*e) return run_eval(e_disp, e_gt, e_scale, e_json, e_opt);
     if (*s) return run_synth(s_out, s_w, s_h, s_seed);
   } catch (const UsageError& err) {
     fmt::print(stderr, "elas-soc: {}\n", err.what());

@@ -8,7 +8,7 @@
 
 namespace elas {
 
-Image<float> interpolate_background(const Image<float>& disp) {
+Image<float> interpolate_background(const Image<float>& disp, const EvalOptions& opt) {
   Image<float> out = disp;
   const int w = disp.width, h = disp.height;
   std::vector<char> row_has(static_cast<std::size_t>(h), 0);
@@ -30,6 +30,7 @@ Image<float> interpolate_background(const Image<float>& disp) {
       row_has[y] = 1;
     }
   }
+  if (!opt.column_fill) return out;
   // Rows without any estimate: nearest row with one (ties: the upper row).
   std::vector<int> src(static_cast<std::size_t>(h), -1);
   int prev = -1;
@@ -49,13 +50,13 @@ Image<float> interpolate_background(const Image<float>& disp) {
   return out;
 }
 
-EvalResult evaluate(const Image<float>& disp, const Image<float>& gt) {
+EvalResult evaluate(const Image<float>& disp, const Image<float>& gt, const EvalOptions& opt) {
   if (disp.width != gt.width || disp.height != gt.height)
     throw std::invalid_argument("disparity is " + std::to_string(disp.width) + "x" + std::to_string(disp.height) +
                                 " but ground truth is " + std::to_string(gt.width) + "x" + std::to_string(gt.height));
   EvalResult r;
   r.pixels = static_cast<long long>(disp.size());
-  const Image<float> filled = interpolate_background(disp);
+  const Image<float> filled = interpolate_background(disp, opt);
   for (std::size_t i = 0; i < disp.size(); ++i) {
     const float d = disp.px[i], g = gt.px[i];
     if (d >= 0) ++r.estimates;
@@ -75,7 +76,7 @@ EvalResult evaluate(const Image<float>& disp, const Image<float>& gt) {
 Image<float> disparity_of(const std::vector<std::uint16_t>& disp16, int w, int h) {
   Image<float> d(w, h, -1.f);
   for (std::size_t i = 0; i < disp16.size(); ++i)
-    if (disp16[i] != kDispInvalid) d.px[i] = disp16[i] / 16.f;
+    if (disp16[i] != kDispInvalid && disp16[i] != 0) d.px[i] = disp16[i] / 16.f;
   return d;
 }
 

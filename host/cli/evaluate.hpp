@@ -29,16 +29,26 @@ inline bool kitti_bad(double d, double gt) {
   return e > 3.0 && e > 0.05 * gt;
 }
 
+struct EvalOptions {
+  // Fill rows that have no estimate at all from the nearest row that has
+  // one (../shared/datasets/README.md, KITTI devkit). Off: such rows stay
+  // empty and their GT pixels count as bad, which is what the independent
+  // model behind SPEC §12's figures did (docs/spec-decisions.md).
+  bool column_fill = true;
+};
+
 // Estimates < 0 are missing. KITTI-style background interpolation: each gap
 // in a row takes the smaller of its bounding values, row ends the nearest
 // valid value, and pixels still empty the nearest valid value in the column.
-Image<float> interpolate_background(const Image<float>& disp);
+Image<float> interpolate_background(const Image<float>& disp, const EvalOptions& opt = {});
 
 // disp: estimate per pixel (< 0 = none); gt: ground truth (<= 0 = unknown).
 // Both must be the same size (std::invalid_argument otherwise).
-EvalResult evaluate(const Image<float>& disp, const Image<float>& gt);
+EvalResult evaluate(const Image<float>& disp, const Image<float>& gt, const EvalOptions& opt = {});
 
-// DISP16 words (0xFFFF invalid) as float disparities (-1 = none).
+// DISP16 words as float disparities (-1 = none), read the way the KITTI PNG
+// stores them: 0xFFFF and d = 0 (PNG value 0) are both "no estimate", so
+// `match --gt` and `eval` of the written file agree.
 Image<float> disparity_of(const std::vector<std::uint16_t>& disp16, int w, int h);
 
 }  // namespace elas

@@ -9,3 +9,8 @@ catch_discover_tests(elas_host_tests)
 if(TARGET elas-soc)
   add_test(NAME cli.elas_soc COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/test_cli.sh $<TARGET_FILE:elas-soc>)
 endif()
+if(TARGET elas-soc)
+  add_test(NAME accuracy.spec12_dev_pairs
+           COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/test_spec12.sh $<TARGET_FILE:elas-soc> ${CMAKE_SOURCE_DIR}/../shared/datasets)
+  set_tests_properties(accuracy.spec12_dev_pairs PROPERTIES SKIP_RETURN_CODE 77)
+endif()
