@@ -17,3 +17,13 @@ add_library(elas_core STATIC ${ELAS_CORE_SOURCES} ${ELAS_REGMAP_HPP})
 target_include_directories(elas_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include ${ELAS_GEN_DIR})
 target_compile_options(elas_core PRIVATE ${ELAS_WARNINGS})
 target_link_libraries(elas_core PUBLIC Threads::Threads)
+
+# Hamming costs are popcounts: without -mpopcnt, x86-64 GCC calls a software
+# routine for __builtin_popcountll (every x86-64-v2 CPU has the instruction).
+include(CheckCXXCompilerFlag)
+if(CMAKE_SYSTEM_PROCESSOR MATCHES "x86_64|AMD64")
+  check_cxx_compiler_flag(-mpopcnt ELAS_HAVE_MPOPCNT)
+  if(ELAS_HAVE_MPOPCNT)
+    target_compile_options(elas_core PUBLIC -mpopcnt)
+  endif()
+endif()

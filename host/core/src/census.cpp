@@ -14,6 +14,28 @@ CensusImage::CensusImage(int width, int height, int window)
   data_.assign(static_cast<std::size_t>(width) * height * words_, 0);
 }
 
+namespace {
+template <int Words>
+void hamming_costs_n(const std::uint64_t* a, const std::uint64_t* b, int count, int* cost) {
+  std::uint64_t av[Words];
+  for (int i = 0; i < Words; ++i) av[i] = a[i];
+  for (int d = 0; d < count; ++d) {
+    const std::uint64_t* bd = b - static_cast<std::ptrdiff_t>(d) * Words;
+    int n = 0;
+    for (int i = 0; i < Words; ++i) n += __builtin_popcountll(av[i] ^ bd[i]);
+    cost[d] = n;
+  }
+}
+}  // namespace
+
+void hamming_costs(const std::uint64_t* a, const std::uint64_t* b, int words, int count, int* cost) {
+  switch (words) {
+    case 1: return hamming_costs_n<1>(a, b, count, cost);
+    case 2: return hamming_costs_n<2>(a, b, count, cost);
+    default: return hamming_costs_n<3>(a, b, count, cost);
+  }
+}
+
 CensusImage census_transform(const ImageU8& img, int window, int threads) {
   CensusImage out(img.width, img.height, window);
   const int r = out.radius();

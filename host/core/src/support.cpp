@@ -45,7 +45,7 @@ SparseMap support_match(const CensusImage& cl, const CensusImage& cr, const Supp
         const int count = dmax + 1;
         if (count < p.min_candidates) continue;
         const std::uint64_t* a = cl.at(x, y);
-        for (int d = 0; d < count; ++d) cost[d] = hamming(a, cr.at(x - d, y), words);
+        hamming_costs(a, cr.at(x, y), words, count, cost.data());
         const MinPair mp = min_pair(cost.data(), count, p.m2_excl);
         if (mp.m2 < 0) continue;
         if (support_accept(mp.m1, mp.m2, p.ratio)) s.at(x, y) = static_cast<std::int16_t>(mp.d1);

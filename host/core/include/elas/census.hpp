@@ -47,4 +47,9 @@ inline int hamming(const std::uint64_t* a, const std::uint64_t* b, int words) {
   return n;
 }
 
+// cost[d] = hamming(a, b - d * words) for d = 0 .. count-1, where b is the
+// right descriptor at the same column as a: the costs of one left pixel
+// over the disparities, with the word count fixed at compile time.
+void hamming_costs(const std::uint64_t* a, const std::uint64_t* b, int words, int count, int* cost);
+
 }  // namespace elas
