@@ -274,3 +274,37 @@ TEST_CASE("coverage: hull interior pixels exactly once, bottom/right hull edges 
       }
   }
 }
+
+TEST_CASE("large triangles: the multiply-shift division at its bound and the general path", "[prior]") {
+  // (0,0) (s-1,1) (3,s-2): Den = (s-1)(s-2) - 3, not a power of two, so the
+  // quotients' fractional parts come arbitrarily close to 1. s = 2048:
+  // 2 Den = 8376318 <= 2^23, the multiply-shift path near its bound;
+  // s = 2200: 2 Den > 2^23, the general quotient/remainder path. d up to 255
+  // with DISP_NUM 256 gives the largest numerators N (< 256 * 2 Den).
+  for (const int s : {2048, 2200}) {
+    const std::vector<SupportPoint> pts{{0, 0, 255}, {s - 1, 1, 100}, {3, s - 2, 3}, {s + 1, s, 200}};
+    const std::vector<Triangle> tris{{0, 1, 2}, {1, 3, 2}};
+    REQUIRE(fit_plane(pts[0], pts[1], pts[2]).den == static_cast<std::int64_t>(s - 1) * (s - 2) - 3);
+    HostParams wide;  // the slopes are not what is being tested
+    wide.slope_min_num = -1;
+    wide.slope_min_den = 1;
+    wide.slope_max_num = 1;
+    wide.slope_max_den = 1;
+    FrameBuffer fb = blank_frame(s + 2, s + 1);
+    const PriorStats st = rasterize_prior(fb, pts, tris, 256, wide);
+    REQUIRE(st.valid_planes == 2);
+    const Plane pl[2] = {fit_plane(pts[0], pts[1], pts[2]), fit_plane(pts[1], pts[3], pts[2])};
+    long long mismatches = 0, covered = 0;
+    for (int y = 0; y < fb.height; ++y)
+      for (int x = 0; x < fb.width; ++x) {
+        int want = kNone;
+        for (int t = 0; t < 2; ++t)
+          if (triangle_covers(pts[tris[t][0]], pts[tris[t][1]], pts[tris[t][2]], x, y))
+            want = plane_prior(pl[t], x, y, 256);
+        covered += want != kNone;
+        mismatches += fb.prior(x, y) != want;
+      }
+    CHECK(mismatches == 0);
+    CHECK(st.pixels == covered);
+  }
+}

@@ -101,57 +101,105 @@ bool triangle_covers(const SupportPoint& v0, const SupportPoint& v1, const Suppo
 
 namespace {
 
-// One edge's bound on the pixels of a row, tracked from row to row without
-// division. E(x, y) = ex (y - yi) - ey (x - xi) is affine: +dx per column,
-// +dy per row. A pixel passes the edge iff E >= need (need = 0 on a
+// One edge's bound on the pixels of a row, stepped from row to row.
+// E(x, y) = ex (y - yi) - ey (x - xi) = alpha x + c(y), alpha = -ey,
+// c(y + 1) = c(y) + ex. A pixel passes the edge iff E >= need (need = 0 on a
 // top-left edge, 1 otherwise: SPEC §8's E > 0 or E = 0 and top-left).
-// dx > 0: the passing pixels of a row are x >= bound (a left edge);
-// dx < 0: x <= bound (a right edge); dx = 0: all or none (horizontal).
-// x is the bound clamped to [x0 - 1, x1 + 1] (the triangle's columns), so
-// following it costs at most the triangle's width per edge, plus a step per
-// row.
+// alpha > 0 (left edge): x >= ceil((need - c) / alpha);
+// alpha < 0 (right edge): x <= floor((c - need) / -alpha);
+// alpha = 0 (horizontal): the whole row passes iff c >= need.
+// The quotient is kept exactly as q + r / den (0 <= r < den) and stepped by
+// a constant per row, so the row loop has no division.
 struct EdgeBound {
-  std::int64_t e = 0;  // E(x, y) at the current x and row
-  std::int64_t dx = 0, dy = 0, need = 0;
-  int x = 0, x0 = 0, x1 = 0;
+  int kind = 0;  // +1 left, -1 right, 0 horizontal
+  std::int64_t q = 0, r = 0, den = 1, sq = 0, sr = 0;
+  std::int64_t c = 0, ex = 0, need = 0;  // horizontal edges
 
-  EdgeBound(const SupportPoint& a, const SupportPoint& b, int y, int xlo, int xhi) : x0(xlo), x1(xhi) {
-    dx = -static_cast<std::int64_t>(b.y - a.y);
-    dy = b.x - a.x;
+  EdgeBound(const SupportPoint& a, const SupportPoint& b, int y) {
+    ex = b.x - a.x;
+    const std::int64_t ey = b.y - a.y;
     need = top_left(a, b) ? 0 : 1;
-    x = std::clamp(a.x, x0, x1);
-    e = edge_fn(a, b, x, y);
-    settle();
+    c = ex * (y - a.y) + ey * a.x;
+    kind = ey < 0 ? 1 : ey > 0 ? -1 : 0;
+    if (kind == 0) return;
+    den = ey < 0 ? -ey : ey;
+    const std::int64_t t = kind > 0 ? need - c : c - need;  // the numerator at row y
+    const std::int64_t step = kind > 0 ? -ex : ex;          // its change per row
+    q = floor_div(t, den);
+    r = t - q * den;
+    sq = floor_div(step, den);
+    sr = step - sq * den;
   }
   void next_row() {
-    e += dy;
-    settle();
+    c += ex;
+    q += sq;
+    r += sr;
+    const bool carry = r >= den;
+    q += carry;
+    r -= carry ? den : 0;
   }
-  void settle() {
-    if (dx > 0) {  // smallest passing x, or x1 + 1 if none
-      while (e < need && x <= x1) ++x, e += dx;
-      while (x > x0 && e - dx >= need) --x, e -= dx;
-    } else if (dx < 0) {  // largest passing x, or x0 - 1 if none
-      while (e < need && x >= x0) --x, e -= dx;
-      while (x < x1 && e + dx >= need) ++x, e += dx;
-    }
-  }
+  std::int64_t bound() const { return kind > 0 ? q + (r != 0) : q; }
 };
+
+// Division by an invariant integer (Granlund-Montgomery): with
+// inv = floor(2^55 / d2) + 1 = (2^55 + e) / d2, 0 < e <= d2, and
+// M = Q d2 + R (0 <= R < d2): M inv / 2^55 = Q + (R + M e / 2^55) / d2. For
+// 0 <= M < 256 d2 and d2 <= 2^23, M e < 256 d2^2 <= 2^54, so the bracket is
+// below R + 1/2 < d2 and (M * inv) >> 55 = Q exactly; M inv < 2^63 + M fits
+// in 64 unsigned bits. (docs/delaunay.md)
+constexpr int kRecipShift = 55;
+constexpr std::int64_t kRecipMaxDen2 = std::int64_t{1} << 23;
+
+// Prior bytes of [p, end) for N = n, n + 2A, ...: mu = floor(N / d2). The
+// caller guarantees 0 <= N < 256 d2 over the span (all vertex d in
+// 0..DISP_NUM-1 <= 255, so no clamping is needed either).
+void fill_span_recip(std::uint32_t* p, std::uint32_t* end, std::uint64_t n, std::int64_t a2, std::uint64_t inv) {
+  for (; p != end; ++p, n += static_cast<std::uint64_t>(a2)) {
+    const std::uint32_t mu = static_cast<std::uint32_t>((n * inv) >> kRecipShift);
+    *p = (*p & 0x0000FFFFu) | (mu << 16) | (1u << 24);
+  }
+}
+
+// General case: mu = clamp(q, 0, dmax), q + r / d2 the exact quotient at the
+// first pixel, stepped by qa + ra / d2 per pixel (carry without a branch).
+void fill_span_exact(std::uint32_t* p, std::uint32_t* end, std::int64_t q, std::int64_t r, std::int64_t qa,
+                     std::int64_t ra, std::int64_t d2, std::int64_t dmax) {
+  for (; p != end; ++p) {
+    const std::int64_t mu = std::clamp<std::int64_t>(q, 0, dmax);
+    *p = (*p & 0x0000FFFFu) | (static_cast<std::uint32_t>(mu) << 16) | (1u << 24);
+    const std::int64_t rn = r + ra - d2;
+    const bool carry = rn >= 0;
+    r = carry ? rn : r + ra;
+    q += qa + carry;
+  }
+}
 
 }  // namespace
 
 // Per triangle: exact plane, then row by row the span [lo, hi] of pixels that
 // pass all three edges (EdgeBound), then along the span the prior by exact
-// quotient/remainder stepping: N(x) = 2 (A x + B y + C) + Den and
-// mu = floor(N / 2 Den), N growing by 2A per column. No division in the
-// pixel or row loops; one per triangle for the column step of mu.
+// integer arithmetic: N(x) = 2 (A x + B y + C) + Den grows by 2A per column
+// and mu = floor(N / 2 Den) by an exact multiply-shift (fill_span_recip), or
+// where that is not guaranteed exact by quotient/remainder stepping
+// (fill_span_exact). No division per pixel or, usually, per row.
 PriorStats rasterize_prior(FrameBuffer& fb, const std::vector<SupportPoint>& pts, const std::vector<Triangle>& tris,
                            int disp_num, const HostParams& h) {
   fb.clear_prior();
   PriorStats st;
   st.triangles = static_cast<int>(tris.size());
   const std::int64_t dmax = disp_num - 1;
-  for (const Triangle& t : tris) {
+  // Triangles by their top row (counting sort), so that the frame is
+  // written in a sliding window of rows rather than all over: the order of
+  // the triangles does not change the result (each pixel has one owner).
+  std::vector<int> start(static_cast<std::size_t>(std::max(fb.height, 0)) + 2, 0), order(tris.size());
+  const auto top_row = [&](const Triangle& t) {
+    return std::clamp(std::min({pts[t[0]].y, pts[t[1]].y, pts[t[2]].y}), 0, fb.height);
+  };
+  for (const Triangle& t : tris) ++start[top_row(t) + 1];
+  for (std::size_t y = 1; y < start.size(); ++y) start[y] += start[y - 1];
+  for (std::size_t i = 0; i < tris.size(); ++i) order[start[top_row(tris[i])]++] = static_cast<int>(i);
+  for (const int ti : order) {
+    const Triangle& t = tris[ti];
     const SupportPoint& v0 = pts[t[0]];
     SupportPoint v1 = pts[t[1]], v2 = pts[t[2]];
     const std::int64_t o = edge_fn(v0, v1, v2.x, v2.y);
@@ -165,32 +213,31 @@ PriorStats rasterize_prior(FrameBuffer& fb, const std::vector<SupportPoint>& pts
     const int xmin = std::max(0, std::min({v0.x, v1.x, v2.x}));
     const int xmax = std::min(fb.width - 1, std::max({v0.x, v1.x, v2.x}));
     if (ymin > ymax || xmin > xmax) continue;
-    EdgeBound eb[3] = {{v0, v1, ymin, xmin, xmax}, {v1, v2, ymin, xmin, xmax}, {v2, v0, ymin, xmin, xmax}};
+    EdgeBound eb[3] = {{v0, v1, ymin}, {v1, v2, ymin}, {v2, v0, ymin}};
     const std::int64_t d2 = 2 * pl.den;
     const std::int64_t qa = floor_div(2 * pl.a, d2), ra = 2 * pl.a - qa * d2;  // 0 <= ra < d2
-    std::int64_t q = v0.d;  // running estimate of mu, corrected per row
+    // Inside the closed triangle the plane lies between the vertices' d, so
+    // with every vertex d in 0..dmax, mu needs no clamp and N < 256 d2.
+    const bool recip = std::min({v0.d, v1.d, v2.d}) >= 0 && std::max({v0.d, v1.d, v2.d}) <= dmax &&
+                       dmax <= 255 && d2 <= kRecipMaxDen2;
+    const std::uint64_t inv = recip ? (std::uint64_t{1} << kRecipShift) / static_cast<std::uint64_t>(d2) + 1 : 0;
     for (int y = ymin; y <= ymax; ++y) {
       if (y > ymin)
         for (auto& b : eb) b.next_row();
-      int lo = xmin, hi = xmax;
+      std::int64_t lo = xmin, hi = xmax;
       for (const auto& b : eb) {
-        if (b.dx > 0) lo = std::max(lo, b.x);
-        else if (b.dx < 0) hi = std::min(hi, b.x);
-        else if (b.e < b.need) hi = -1;
+        if (b.kind > 0) lo = std::max(lo, b.bound());
+        else if (b.kind < 0) hi = std::min(hi, b.bound());
+        else if (b.c < b.need) hi = -1;
       }
       if (lo > hi) continue;
-      // Exact quotient/remainder of N(lo) from the estimate q.
-      std::int64_t r = 2 * (pl.a * lo + pl.b * y + pl.c) + pl.den - q * d2;
-      while (r < 0) --q, r += d2;
-      while (r >= d2) ++q, r -= d2;
-      std::int64_t qx = q, rx = r;
+      const std::int64_t n = 2 * (pl.a * lo + pl.b * y + pl.c) + pl.den;
       std::uint32_t* row = &fb.words[fb.idx(0, y)];
-      for (int x = lo; x <= hi; ++x) {
-        const std::uint32_t mu = static_cast<std::uint32_t>(std::clamp<std::int64_t>(qx, 0, dmax));
-        row[x] = (row[x] & 0x0000FFFFu) | (mu << 16) | (1u << 24);
-        qx += qa;
-        rx += ra;
-        if (rx >= d2) ++qx, rx -= d2;
+      if (recip) {
+        fill_span_recip(row + lo, row + hi + 1, static_cast<std::uint64_t>(n), 2 * pl.a, inv);
+      } else {
+        const std::int64_t q = floor_div(n, d2);
+        fill_span_exact(row + lo, row + hi + 1, q, n - q * d2, qa, ra, d2, dmax);
       }
       st.pixels += hi - lo + 1;
     }
