@@ -14,6 +14,7 @@
 #include "elas/delaunay.hpp"
 
 #include <algorithm>
+#include <cstdlib>
 #include <stdexcept>
 #include <string>
 
@@ -51,10 +52,14 @@ inline int tri_of(int e) { return e >> 2; }
 // is a valid place to start a walk.
 class Mesh {
  public:
-  Mesh(std::vector<Pt> pts, int max_triangles) : p_(std::move(pts)), d_(8 * static_cast<std::size_t>(max_triangles)) {}
+  Mesh(std::vector<Pt> pts, int max_triangles)
+      : p_(std::move(pts)), d_(8 * static_cast<std::size_t>(max_triangles)), vt_(p_.size(), -1) {}
 
   int triangles() const { return nt_; }
   int vertex(int t, int k) const { return d_[8 * t + k]; }
+  // A triangle incident to inserted vertex v (kept up to date by every
+  // split and flip).
+  int triangle_of(int v) const { return vt_[v]; }
   long long flips() const { return flips_; }
   long long walk_steps() const { return steps_; }
 
@@ -71,9 +76,8 @@ class Mesh {
     legalize(true);
   }
 
-  // Inserts vertex v, locating it from triangle `start`. Returns a triangle
-  // near v.
-  int insert(int v, int start) {
+  // Inserts vertex v, locating it from triangle `start`.
+  void insert(int v, int start) {
     int on_edge = -1;
     const int t = locate(start, p_[v], on_edge);
     if (on_edge < 0) {
@@ -82,7 +86,6 @@ class Mesh {
       split_edge(on_edge, v);
     }
     legalize(false);
-    return t;
   }
 
  private:
@@ -97,6 +100,7 @@ class Mesh {
     q[1] = b;
     q[2] = c;
     q[4] = q[5] = q[6] = -1;
+    vt_[a] = vt_[b] = vt_[c] = t;
     return t;
   }
 
@@ -147,6 +151,7 @@ class Mesh {
     const int a = vert(e0), b = vert(e1), c = vert(e2);
     const int h1 = twin(e1), h2 = twin(e2);
     vert(e2) = v;
+    vt_[a] = vt_[b] = vt_[v] = t;
     const int t1 = add(b, c, v);
     const int t2 = add(c, a, v);
     link(4 * t1, h1);
@@ -178,6 +183,7 @@ class Mesh {
     const int B = vert(en), C = vert(ep);
     const int tBC = twin(en);
     vert(en) = v;
+    vt_[vert(e)] = vt_[v] = tri_of(e);
     const int t2 = add(v, B, C);
     link(4 * t2 + 1, tBC);
     link(4 * t2 + 2, en);
@@ -203,6 +209,8 @@ class Mesh {
       const int tAQ = twin(fn), tBP = twin(en);
       vert(en) = Q;
       vert(fn) = P;
+      vt_[A] = tri_of(e);  // T = [A, Q, P]
+      vt_[B] = tri_of(f);  // U = [B, P, Q]
       link(e, tAQ);
       link(f, tBP);
       link(en, fn);
@@ -217,7 +225,7 @@ class Mesh {
   }
 
   std::vector<Pt> p_;
-  std::vector<int> d_, stack_;
+  std::vector<int> d_, vt_, stack_;
   int nt_ = 0;
   long long flips_ = 0, steps_ = 0;
 };
@@ -249,6 +257,12 @@ inline std::uint32_t point_hash(const Pt& q) {
   h *= 0x297A2D39u;
   h ^= h >> 15;
   return h;
+}
+
+inline int isqrt(std::int64_t v) {  // floor(sqrt(v)), v >= 0
+  std::int64_t r = 0;
+  while ((r + 1) * (r + 1) <= v) ++r;
+  return static_cast<int>(r);
 }
 
 inline int trailing_zeros(std::uint32_t v) {  // v != 0
@@ -321,46 +335,61 @@ std::vector<Triangle> delaunay_triangulate(const std::vector<SupportPoint>& pts,
   for (int v : hull) is_hull[v] = 1;
 
   // Insertion order: rounds of a deterministic biased-randomized order
-  // (round 0 ~ 16 points, each later round doubles the density), raster
-  // order within a round. Every round then refines a triangulation already
-  // spread over the whole frame, so a point is never inserted next to a
-  // long thin fan (docs/delaunay.md).
+  // (round 0 ~ 16 points, each later round doubles the density), each round
+  // in raster order, the rounds swept down the frame together with coarser
+  // rounds leading: round r runs lead(r) rows ahead of round r + 1, lead(r)
+  // about twice round r's point spacing. Every point is then inserted into
+  // a triangulation already filled around it at about half its density (no
+  // long thin fans below a raster front), and the rows being worked on stay
+  // a narrow band (cache). docs/delaunay.md.
   int levels = 0;
   while ((32 << levels) < m && levels < 30) ++levels;
-  std::vector<int> order;
-  order.reserve(m);
-  {
-    std::vector<std::uint8_t> round(m);
-    std::vector<int> start(levels + 2, 0);
-    for (int v = 0; v < m; ++v) {
-      const int tz = trailing_zeros(point_hash(p[v]) | (1u << levels));
-      round[v] = static_cast<std::uint8_t>(levels - tz);
-      if (!is_hull[v]) ++start[round[v] + 1];
-    }
-    for (int r = 0; r <= levels; ++r) start[r + 1] += start[r];
-    order.resize(start[levels + 1]);
-    for (int v = 0; v < m; ++v)
-      if (!is_hull[v]) order[start[round[v]]++] = v;
-  }
-  std::vector<std::int32_t> xs(m), ys(m);
+  std::vector<std::uint8_t> round(m);
+  std::vector<int> per_round(levels + 1, 0);
+  int min_y = kDelaunayMaxCoord, max_y = 0, min_x = kDelaunayMaxCoord;
   for (int v = 0; v < m; ++v) {
-    xs[v] = p[v].x;
-    ys[v] = p[v].y;
+    const int tz = trailing_zeros(point_hash(p[v]) | (1u << levels));
+    round[v] = static_cast<std::uint8_t>(levels - tz);
+    ++per_round[round[v]];
+    min_x = std::min(min_x, p[v].x);
+    min_y = std::min(min_y, p[v].y);
+    max_y = std::max(max_y, p[v].y);
   }
+  // off[r]: how many rows round r runs ahead of the last round.
+  const std::int64_t area = static_cast<std::int64_t>(max_x - min_x + 1) * (max_y - min_y + 1);
+  std::vector<int> off(levels + 1, 0);
+  for (int r = levels - 1, seen = m - per_round[levels]; r >= 0; seen -= per_round[r], --r)
+    off[r] = off[r + 1] + 2 * isqrt(area / std::max(1, seen));
+  std::vector<int> order;
+  {
+    const int keys = max_y - min_y + off[0] + 2;
+    std::vector<int> start(keys + 1, 0);
+    const auto key = [&](int v) { return p[v].y - min_y + off[0] - off[round[v]]; };
+    for (int v = 0; v < m; ++v)
+      if (!is_hull[v]) ++start[key(v) + 1];
+    for (int k = 0; k < keys; ++k) start[k + 1] += start[k];
+    order.resize(start[keys]);
+    for (int v = 0; v < m; ++v)
+      if (!is_hull[v]) order[start[key(v)]++] = v;
+  }
+  std::vector<Pt> q(p);
   // A triangulation of m points with h of them on the hull has 2m - 2 - h
   // <= 2m - 5 triangles.
   Mesh mesh(std::move(p), 2 * m);
   mesh.init_convex(hull);
-  // Locality hint: per 16-pixel column, a triangle made by the last point
-  // of this round there (a row above); a new round starts afresh.
-  std::vector<int> hint((max_x >> 4) + 1, -1);
-  int last = 0, prev_y = -1;
+  // Where to start each walk: at a triangle of the previous point of the
+  // same round, or of the round's last point in the same 16-pixel column (a
+  // row or a few above), whichever is nearer.
+  const int cols = (max_x >> 4) + 1;
+  std::vector<int> col_vertex(static_cast<std::size_t>(levels + 1) * cols, -1), round_vertex(levels + 1, -1);
   for (int v : order) {
-    if (ys[v] < prev_y) std::fill(hint.begin(), hint.end(), -1);  // next round
-    prev_y = ys[v];
-    int& h = hint[xs[v] >> 4];
-    last = mesh.insert(v, h >= 0 ? h : last);
-    h = last;
+    const Pt at = q[v];
+    int& cv = col_vertex[static_cast<std::size_t>(round[v]) * cols + (at.x >> 4)];
+    int& rv = round_vertex[round[v]];
+    const auto dist = [&](int u) { return u < 0 ? 1 << 30 : std::abs(q[u].x - at.x) + std::abs(q[u].y - at.y); };
+    const int from = dist(cv) <= dist(rv) ? cv : rv;
+    mesh.insert(v, mesh.triangle_of(from >= 0 ? from : hull[0]));
+    cv = rv = v;
   }
   st.flips = mesh.flips();
   st.walk_steps = mesh.walk_steps();
