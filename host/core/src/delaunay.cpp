@@ -40,6 +40,23 @@ inline std::int64_t in_circle(const Pt& a, const Pt& b, const Pt& c, const Pt& d
   return al * (bdx * cdy - cdx * bdy) + bl * (cdx * ady - adx * cdy) + cl * (adx * bdy - bdx * ady);
 }
 
+// Buffers kept from call to call (one set per thread): on this kind of
+// machine, faulting in a few MB of fresh pages per frame costs as much as
+// the triangulation itself.
+struct Workspace {
+  std::vector<std::uint64_t> key;
+  std::vector<Pt> p;
+  std::vector<int> orig, hull, order, start, col_vertex, round_vertex, per_round, off;
+  std::vector<std::uint8_t> round;
+  std::vector<char> is_hull;
+  std::vector<int> d, vt, stack;
+};
+
+template <class T>
+void ensure(std::vector<T>& v, std::size_t n) {
+  if (v.size() < n) v.resize(n);
+}
+
 // Half-edge k (0..2) of triangle t has id e = 4 t + k and runs from vertex
 // k to vertex k + 1 (mod 3). A triangle is 8 ints, its three vertices then
 // the three twin half-edges (-1: hull edge), so one 32-byte block holds
@@ -52,8 +69,15 @@ inline int tri_of(int e) { return e >> 2; }
 // is a valid place to start a walk.
 class Mesh {
  public:
-  Mesh(std::vector<Pt> pts, int max_triangles)
-      : p_(std::move(pts)), d_(8 * static_cast<std::size_t>(max_triangles)), vt_(p_.size(), -1) {}
+  Mesh(Workspace& ws, const std::vector<Pt>& pts, int max_triangles)
+      : p_(pts.data()), max_triangles_(max_triangles), stack_(ws.stack) {
+    ensure(ws.d, 8 * static_cast<std::size_t>(max_triangles));
+    ensure(ws.vt, pts.size());
+    d_ = ws.d.data();
+    vt_ = ws.vt.data();
+    std::fill(vt_, vt_ + pts.size(), -1);
+    stack_.clear();
+  }
 
   int triangles() const { return nt_; }
   int vertex(int t, int k) const { return d_[8 * t + k]; }
@@ -93,9 +117,9 @@ class Mesh {
   int& twin(int e) { return d_[e + (e & ~3) + 4]; }
 
   int add(int a, int b, int c) {
-    if (nt_ * 8 >= static_cast<int>(d_.size())) throw std::logic_error("delaunay: triangle store overflow");
+    if (nt_ >= max_triangles_) throw std::logic_error("delaunay: triangle store overflow");
     const int t = nt_++;
-    int* q = &d_[8 * static_cast<std::size_t>(t)];
+    int* q = d_ + 8 * static_cast<std::size_t>(t);
     q[0] = a;
     q[1] = b;
     q[2] = c;
@@ -114,33 +138,22 @@ class Mesh {
   // every point is inside it. on_edge: the half-edge q lies on, else -1.
   int locate(int t, const Pt& q, int& on_edge) {
     const long long limit = 4LL * nt_ + 16;
-    int came = -1;  // half-edge of t we entered through: q is strictly inside it
     for (long long step = 0; step < limit; ++step) {
-      const int* tri = &d_[8 * static_cast<std::size_t>(t)];
-      const Pt* v[3] = {&p_[tri[0]], &p_[tri[1]], &p_[tri[2]]};
-      int zero = -1, zeros = 0, cross = -1;
-      for (int k = 0; k < 3; ++k) {
-        const int e = 4 * t + k;
-        if (e == came) continue;
-        const std::int64_t o = orient(*v[k], *v[k == 2 ? 0 : k + 1], q);
-        if (o < 0) {
-          cross = k;
-          break;
-        }
-        if (o == 0) {
-          zero = e;
-          ++zeros;
-        }
-      }
-      if (cross < 0) {
+      const int* tri = d_ + 8 * static_cast<std::size_t>(t);
+      const Pt &a = p_[tri[0]], &b = p_[tri[1]], &c = p_[tri[2]];
+      // All three sides at once (no early exit: fewer mispredicted branches).
+      const std::int64_t o0 = orient(a, b, q), o1 = orient(b, c, q), o2 = orient(c, a, q);
+      const int k = o0 < 0 ? 0 : o1 < 0 ? 1 : o2 < 0 ? 2 : -1;
+      if (k < 0) {
+        const int zeros = (o0 == 0) + (o1 == 0) + (o2 == 0);
         if (zeros > 1) throw std::logic_error("delaunay: point coincides with a vertex (duplicate not removed)");
-        on_edge = zero;
+        on_edge = zeros == 0 ? -1 : 4 * t + (o0 == 0 ? 0 : o1 == 0 ? 1 : 2);
         steps_ += step;
         return t;
       }
-      came = tri[4 + cross];
-      if (came < 0) throw std::logic_error("delaunay: walk left the convex hull");
-      t = tri_of(came);
+      const int next = tri[4 + k];
+      if (next < 0) throw std::logic_error("delaunay: walk left the convex hull");
+      t = tri_of(next);
     }
     throw std::logic_error("delaunay: point location did not terminate");
   }
@@ -224,16 +237,18 @@ class Mesh {
     }
   }
 
-  std::vector<Pt> p_;
-  std::vector<int> d_, vt_, stack_;
-  int nt_ = 0;
+  const Pt* p_;
+  int* d_ = nullptr;   // 8 ints per triangle
+  int* vt_ = nullptr;  // per vertex
+  int max_triangles_, nt_ = 0;
+  std::vector<int>& stack_;
   long long flips_ = 0, steps_ = 0;
 };
 
 // Strictly convex hull of points sorted lexicographically, with orient > 0.
-std::vector<int> convex_hull(const std::vector<Pt>& p) {
+void convex_hull(const std::vector<Pt>& p, std::vector<int>& h) {
   const int n = static_cast<int>(p.size());
-  std::vector<int> h(2 * static_cast<std::size_t>(n) + 1);
+  h.resize(2 * static_cast<std::size_t>(n) + 1);
   int k = 0;
   for (int i = 0; i < n; ++i) {
     while (k >= 2 && orient(p[h[k - 2]], p[h[k - 1]], p[i]) <= 0) --k;
@@ -244,7 +259,6 @@ std::vector<int> convex_hull(const std::vector<Pt>& p) {
     h[k++] = i;
   }
   h.resize(k > 1 ? k - 1 : k);  // the last point repeats the first
-  return h;
 }
 
 // A fixed mix of the coordinates: the insertion rounds depend on the points
@@ -284,14 +298,16 @@ std::int64_t incircle(const SupportPoint& a, const SupportPoint& b, const Suppor
   return in_circle({a.x, a.y}, {b.x, b.y}, {c.x, c.y}, {d.x, d.y});
 }
 
-std::vector<Triangle> delaunay_triangulate(const std::vector<SupportPoint>& pts, DelaunayStats* stats) {
+void delaunay_triangulate(const std::vector<SupportPoint>& pts, std::vector<Triangle>& out, DelaunayStats* stats) {
+  static thread_local Workspace ws;
   DelaunayStats st;
   st.input_points = static_cast<int>(pts.size());
-  std::vector<Triangle> out;
+  out.clear();
 
   // Keys (y, x, index): sorted on raster input already.
   const std::size_t n = pts.size();
-  std::vector<std::uint64_t> key(n);
+  std::vector<std::uint64_t>& key = ws.key;
+  key.resize(n);
   for (std::size_t i = 0; i < n; ++i) {
     const SupportPoint& q = pts[i];
     if (q.x < 0 || q.y < 0 || q.x > kDelaunayMaxCoord || q.y > kDelaunayMaxCoord)
@@ -306,10 +322,10 @@ std::vector<Triangle> delaunay_triangulate(const std::vector<SupportPoint>& pts,
   }
 
   // Unique points in sorted order and their input indices.
-  std::vector<Pt> p;
-  std::vector<int> orig;
-  p.reserve(n);
-  orig.reserve(n);
+  std::vector<Pt>& p = ws.p;
+  std::vector<int>& orig = ws.orig;
+  p.clear();
+  orig.clear();
   const std::uint64_t kPos = ~std::uint64_t{0} << 32;
   for (std::size_t i = 0; i < n; ++i) {
     if (i > 0 && (key[i] & kPos) == (key[i - 1] & kPos)) {
@@ -321,17 +337,20 @@ std::vector<Triangle> delaunay_triangulate(const std::vector<SupportPoint>& pts,
     orig.push_back(idx);
   }
 
-  const std::vector<int> hull = p.size() >= 3 ? convex_hull(p) : std::vector<int>{};
+  std::vector<int>& hull = ws.hull;
+  hull.clear();
+  if (p.size() >= 3) convex_hull(p, hull);
   if (hull.size() < 3) {
     st.degenerate = true;
     if (stats) *stats = st;
-    return out;
+    return;
   }
   st.hull_vertices = static_cast<int>(hull.size());
 
   const int m = static_cast<int>(p.size());
   const int max_x = std::max_element(p.begin(), p.end(), [](const Pt& a, const Pt& b) { return a.x < b.x; })->x;
-  std::vector<char> is_hull(m, 0);
+  std::vector<char>& is_hull = ws.is_hull;
+  is_hull.assign(m, 0);
   for (int v : hull) is_hull[v] = 1;
 
   // Insertion order: rounds of a deterministic biased-randomized order
@@ -344,8 +363,10 @@ std::vector<Triangle> delaunay_triangulate(const std::vector<SupportPoint>& pts,
   // a narrow band (cache). docs/delaunay.md.
   int levels = 0;
   while ((32 << levels) < m && levels < 30) ++levels;
-  std::vector<std::uint8_t> round(m);
-  std::vector<int> per_round(levels + 1, 0);
+  std::vector<std::uint8_t>& round = ws.round;
+  round.resize(m);
+  std::vector<int>& per_round = ws.per_round;
+  per_round.assign(levels + 1, 0);
   int min_y = kDelaunayMaxCoord, max_y = 0, min_x = kDelaunayMaxCoord;
   for (int v = 0; v < m; ++v) {
     const int tz = trailing_zeros(point_hash(p[v]) | (1u << levels));
@@ -357,36 +378,40 @@ std::vector<Triangle> delaunay_triangulate(const std::vector<SupportPoint>& pts,
   }
   // off[r]: how many rows round r runs ahead of the last round.
   const std::int64_t area = static_cast<std::int64_t>(max_x - min_x + 1) * (max_y - min_y + 1);
-  std::vector<int> off(levels + 1, 0);
+  std::vector<int>& off = ws.off;
+  off.assign(levels + 1, 0);
   for (int r = levels - 1, seen = m - per_round[levels]; r >= 0; seen -= per_round[r], --r)
     off[r] = off[r + 1] + 2 * isqrt(area / std::max(1, seen));
-  std::vector<int> order;
+  std::vector<int>& order = ws.order;
   {
     const int keys = max_y - min_y + off[0] + 2;
-    std::vector<int> start(keys + 1, 0);
-    const auto key = [&](int v) { return p[v].y - min_y + off[0] - off[round[v]]; };
+    std::vector<int>& start = ws.start;
+    start.assign(keys + 1, 0);
+    const auto key_of = [&](int v) { return p[v].y - min_y + off[0] - off[round[v]]; };
     for (int v = 0; v < m; ++v)
-      if (!is_hull[v]) ++start[key(v) + 1];
+      if (!is_hull[v]) ++start[key_of(v) + 1];
     for (int k = 0; k < keys; ++k) start[k + 1] += start[k];
     order.resize(start[keys]);
     for (int v = 0; v < m; ++v)
-      if (!is_hull[v]) order[start[key(v)]++] = v;
+      if (!is_hull[v]) order[start[key_of(v)]++] = v;
   }
-  std::vector<Pt> q(p);
   // A triangulation of m points with h of them on the hull has 2m - 2 - h
   // <= 2m - 5 triangles.
-  Mesh mesh(std::move(p), 2 * m);
+  Mesh mesh(ws, p, 2 * m);
   mesh.init_convex(hull);
   // Where to start each walk: at a triangle of the previous point of the
   // same round, or of the round's last point in the same 16-pixel column (a
   // row or a few above), whichever is nearer.
   const int cols = (max_x >> 4) + 1;
-  std::vector<int> col_vertex(static_cast<std::size_t>(levels + 1) * cols, -1), round_vertex(levels + 1, -1);
+  std::vector<int>& col_vertex = ws.col_vertex;
+  std::vector<int>& round_vertex = ws.round_vertex;
+  col_vertex.assign(static_cast<std::size_t>(levels + 1) * cols, -1);
+  round_vertex.assign(levels + 1, -1);
   for (int v : order) {
-    const Pt at = q[v];
+    const Pt at = p[v];
     int& cv = col_vertex[static_cast<std::size_t>(round[v]) * cols + (at.x >> 4)];
     int& rv = round_vertex[round[v]];
-    const auto dist = [&](int u) { return u < 0 ? 1 << 30 : std::abs(q[u].x - at.x) + std::abs(q[u].y - at.y); };
+    const auto dist = [&](int u) { return u < 0 ? 1 << 30 : std::abs(p[u].x - at.x) + std::abs(p[u].y - at.y); };
     const int from = dist(cv) <= dist(rv) ? cv : rv;
     mesh.insert(v, mesh.triangle_of(from >= 0 ? from : hull[0]));
     cv = rv = v;
@@ -398,6 +423,11 @@ std::vector<Triangle> delaunay_triangulate(const std::vector<SupportPoint>& pts,
   for (int t = 0; t < st.triangles; ++t)
     out[t] = {orig[mesh.vertex(t, 0)], orig[mesh.vertex(t, 1)], orig[mesh.vertex(t, 2)]};
   if (stats) *stats = st;
+}
+
+std::vector<Triangle> delaunay_triangulate(const std::vector<SupportPoint>& pts, DelaunayStats* stats) {
+  std::vector<Triangle> out;
+  delaunay_triangulate(pts, out, stats);
   return out;
 }
 

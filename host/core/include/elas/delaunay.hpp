@@ -40,6 +40,11 @@ std::int64_t incircle(const SupportPoint& a, const SupportPoint& b, const Suppor
 // Throws std::invalid_argument if a coordinate lies outside
 // 0..kDelaunayMaxCoord. Fast when pts is in raster order (y, then x), the
 // order of the F4 records; any order is accepted.
+// Scratch memory is kept per thread between calls.
 std::vector<Triangle> delaunay_triangulate(const std::vector<SupportPoint>& pts, DelaunayStats* stats = nullptr);
+// The same into a caller's vector (its capacity is reused: no allocation
+// per frame once it has grown).
+void delaunay_triangulate(const std::vector<SupportPoint>& pts, std::vector<Triangle>& out,
+                          DelaunayStats* stats = nullptr);
 
 }  // namespace elas
