@@ -36,16 +36,20 @@ double thread_cpu_ms() {
   return ts.tv_sec * 1e3 + ts.tv_nsec * 1e-6;
 }
 
+struct Timing {
+  double median = 0, min = 0;
+};
+
 template <class F>
-double median_ms(int repeat, F&& f) {
+Timing time_ms(int repeat, F&& f) {
   std::vector<double> t;
-  for (int i = 0; i < repeat; ++i) {
+  for (int i = 0; i < std::max(1, repeat); ++i) {
     const double t0 = thread_cpu_ms();
     f();
     t.push_back(thread_cpu_ms() - t0);
   }
   std::sort(t.begin(), t.end());
-  return t[t.size() / 2];
+  return {t[t.size() / 2], t.front()};
 }
 
 std::vector<SupportPoint> read_points(const std::string& path) {
@@ -132,29 +136,30 @@ std::vector<SupportPoint> lattice(int w, int h, int step, double keep, unsigned 
 void bench_set(const std::string& name, const std::vector<SupportPoint>& pts, int repeat, int fw, int fh, int disp) {
   elas::DelaunayStats st;
   std::vector<elas::Triangle> tris;
-  const double tri_ms = median_ms(repeat, [&] { tris = elas::delaunay_triangulate(pts, &st); });
-  fmt::print("{} n={} triangles={} median_ms={:.3f} mpts_per_s={:.2f} duplicates={} flips_per_pt={:.2f} "
+  const Timing tri = time_ms(repeat, [&] { tris = elas::delaunay_triangulate(pts, &st); });
+  fmt::print("{} n={} triangles={} median_ms={:.3f} min_ms={:.3f} mpts_per_s={:.2f} duplicates={} flips_per_pt={:.2f} "
              "walk_per_pt={:.2f}\n",
-             name, pts.size(), tris.size(), tri_ms, pts.size() / tri_ms * 1e-3, st.duplicates,
+             name, pts.size(), tris.size(), tri.median, tri.min, pts.size() / tri.median * 1e-3, st.duplicates,
              static_cast<double>(st.flips) / std::max<std::size_t>(1, pts.size()),
              static_cast<double>(st.walk_steps) / std::max<std::size_t>(1, pts.size()));
 
   const elas::HostParams hp;
   int valid = 0;
-  const double plane_ms = median_ms(repeat, [&] {
+  const Timing plane = time_ms(repeat, [&] {
     valid = 0;
     for (const auto& t : tris) valid += elas::plane_slope_ok(elas::fit_plane(pts[t[0]], pts[t[1]], pts[t[2]]), hp);
   });
-  fmt::print("{} planes triangles={} valid={} median_ms={:.3f}\n", name, tris.size(), valid, plane_ms);
+  fmt::print("{} planes triangles={} valid={} median_ms={:.3f} min_ms={:.3f}\n", name, tris.size(), valid, plane.median,
+             plane.min);
 
   elas::FrameBuffer fb;
   fb.width = fw;
   fb.height = fh;
   fb.words.assign(static_cast<std::size_t>(fw) * fh, 0u);
   elas::PriorStats ps;
-  const double prior_ms = median_ms(repeat, [&] { ps = elas::rasterize_prior(fb, pts, tris, disp, hp); });
-  fmt::print("{} prior frame={}x{} pixels={} valid_planes={} median_ms={:.3f}\n", name, fw, fh, ps.pixels,
-             ps.valid_planes, prior_ms);
+  const Timing prior = time_ms(repeat, [&] { ps = elas::rasterize_prior(fb, pts, tris, disp, hp); });
+  fmt::print("{} prior frame={}x{} pixels={} valid_planes={} median_ms={:.3f} min_ms={:.3f}\n", name, fw, fh,
+             ps.pixels, ps.valid_planes, prior.median, prior.min);
 }
 
 }  // namespace

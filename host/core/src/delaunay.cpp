@@ -65,6 +65,33 @@ inline int next_edge(int e) { return (e & 3) == 2 ? e - 2 : e + 1; }
 inline int prev_edge(int e) { return (e & 3) == 0 ? e + 2 : e - 1; }
 inline int tri_of(int e) { return e >> 2; }
 
+// The Lawson flip stack: a plain array over a workspace vector, grown
+// rarely (out of line), so pushes and pops stay a store and a load.
+class EdgeStack {
+ public:
+  explicit EdgeStack(std::vector<int>& buf) : buf_(buf) {
+    ensure(buf_, 256);
+    data_ = buf_.data();
+    cap_ = buf_.size();
+  }
+  bool empty() const { return n_ == 0; }
+  int pop() { return data_[--n_]; }
+  void push(int e) {
+    if (n_ == cap_) grow();
+    data_[n_++] = e;
+  }
+
+ private:
+  void grow() {
+    buf_.resize(2 * cap_);
+    data_ = buf_.data();
+    cap_ = buf_.size();
+  }
+  std::vector<int>& buf_;
+  int* data_;
+  std::size_t n_ = 0, cap_;
+};
+
 // Triangle slots are rewritten in place by flips, never freed, so any slot
 // is a valid place to start a walk.
 class Mesh {
@@ -76,7 +103,6 @@ class Mesh {
     d_ = ws.d.data();
     vt_ = ws.vt.data();
     std::fill(vt_, vt_ + pts.size(), -1);
-    stack_.clear();
   }
 
   int triangles() const { return nt_; }
@@ -96,7 +122,7 @@ class Mesh {
     }
     for (int t = 0; t < nt_; ++t)
       for (int k = 0; k < 3; ++k)
-        if (twin(4 * t + k) > 4 * t + k) stack_.push_back(4 * t + k);
+        if (twin(4 * t + k) > 4 * t + k) stack_.push(4 * t + k);
     legalize(true);
   }
 
@@ -172,9 +198,9 @@ class Mesh {
     link(e1, 4 * t1 + 2);
     link(4 * t1 + 1, 4 * t2 + 2);
     link(4 * t2 + 1, e2);
-    stack_.push_back(e0);
-    stack_.push_back(4 * t1);
-    stack_.push_back(4 * t2);
+    stack_.push(e0);
+    stack_.push(4 * t1);
+    stack_.push(4 * t2);
   }
 
   // v strictly inside edge e = A -> B of T = [A, B, C] (and of its twin
@@ -200,8 +226,8 @@ class Mesh {
     const int t2 = add(v, B, C);
     link(4 * t2 + 1, tBC);
     link(4 * t2 + 2, en);
-    stack_.push_back(ep);
-    stack_.push_back(4 * t2 + 1);
+    stack_.push(ep);
+    stack_.push(4 * t2 + 1);
     return t2;
   }
 
@@ -210,8 +236,7 @@ class Mesh {
   // general (all4) all four sides of the flipped quad do.
   void legalize(bool all4) {
     while (!stack_.empty()) {
-      const int e = stack_.back();
-      stack_.pop_back();
+      const int e = stack_.pop();
       const int f = twin(e);
       if (f < 0) continue;
       // T = [A, B, P] (e = A -> B), U = [B, A, Q] (f = B -> A).
@@ -228,11 +253,11 @@ class Mesh {
       link(f, tBP);
       link(en, fn);
       ++flips_;
-      stack_.push_back(e);
-      stack_.push_back(prev_edge(f));
+      stack_.push(e);
+      stack_.push(prev_edge(f));
       if (all4) {
-        stack_.push_back(prev_edge(e));
-        stack_.push_back(f);
+        stack_.push(prev_edge(e));
+        stack_.push(f);
       }
     }
   }
@@ -241,7 +266,7 @@ class Mesh {
   int* d_ = nullptr;   // 8 ints per triangle
   int* vt_ = nullptr;  // per vertex
   int max_triangles_, nt_ = 0;
-  std::vector<int>& stack_;
+  EdgeStack stack_;
   long long flips_ = 0, steps_ = 0;
 };
 
@@ -280,12 +305,13 @@ inline int isqrt(std::int64_t v) {  // floor(sqrt(v)), v >= 0
 }
 
 inline int trailing_zeros(std::uint32_t v) {  // v != 0
+#if defined(__GNUC__)
+  return __builtin_ctz(v);
+#else
   int n = 0;
-  while (!(v & 1u)) {
-    v >>= 1;
-    ++n;
-  }
+  for (; !(v & 1u); v >>= 1) ++n;
   return n;
+#endif
 }
 
 }  // namespace

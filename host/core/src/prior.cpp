@@ -176,12 +176,89 @@ void fill_span_exact(std::uint32_t* p, std::uint32_t* end, std::int64_t q, std::
 
 }  // namespace
 
-// Per triangle: exact plane, then row by row the span [lo, hi] of pixels that
-// pass all three edges (EdgeBound), then along the span the prior by exact
-// integer arithmetic: N(x) = 2 (A x + B y + C) + Den grows by 2A per column
-// and mu = floor(N / 2 Den) by an exact multiply-shift (fill_span_recip), or
-// where that is not guaranteed exact by quotient/remainder stepping
-// (fill_span_exact). No division per pixel or, usually, per row.
+namespace {
+
+// One triangle, vertices ordered so that orient > 0, with a valid plane,
+// clipped to the frame's rows ymin..ymax and columns xmin..xmax.
+struct RasterTriangle {
+  SupportPoint v[3];
+  Plane pl;
+  int xmin, xmax, ymin, ymax;
+  bool recip;         // fill_span_recip is exact (see kRecipShift)
+  std::uint64_t inv;  // its reciprocal
+};
+
+// Small triangles: every pixel of the clipped bounding box is tested with
+// the three edge functions (stepped, E - need >= 0 on all three) and the
+// word rewritten with or without a prior, without branches. No division.
+// Needs t.recip.
+long long raster_box(FrameBuffer& fb, const RasterTriangle& t) {
+  std::int64_t e0[3], ex[3], ey[3];
+  for (int k = 0; k < 3; ++k) {
+    const SupportPoint &a = t.v[k], &b = t.v[k == 2 ? 0 : k + 1];
+    ex[k] = -static_cast<std::int64_t>(b.y - a.y);  // per column
+    ey[k] = b.x - a.x;                              // per row
+    e0[k] = edge_fn(a, b, t.xmin, t.ymin) - (top_left(a, b) ? 0 : 1);
+  }
+  const Plane& pl = t.pl;
+  std::uint64_t n0 = static_cast<std::uint64_t>(2 * (pl.a * t.xmin + pl.b * t.ymin + pl.c) + pl.den);
+  const std::uint64_t na = static_cast<std::uint64_t>(2 * pl.a), nb = static_cast<std::uint64_t>(2 * pl.b);
+  long long count = 0;
+  for (int y = t.ymin; y <= t.ymax; ++y) {
+    std::int64_t e[3] = {e0[0], e0[1], e0[2]};
+    std::uint64_t n = n0;  // wraps outside the triangle: those values are not used
+    std::uint32_t* row = &fb.words[fb.idx(0, y)];
+    for (int x = t.xmin; x <= t.xmax; ++x) {
+      const bool in = (e[0] | e[1] | e[2]) >= 0;
+      const std::uint32_t mu = static_cast<std::uint32_t>((n * t.inv) >> kRecipShift);
+      const std::uint32_t w = row[x];
+      row[x] = in ? (w & 0x0000FFFFu) | (mu << 16) | (1u << 24) : w;
+      count += in;
+      for (int k = 0; k < 3; ++k) e[k] += ex[k];
+      n += na;
+    }
+    for (int k = 0; k < 3; ++k) e0[k] += ey[k];
+    n0 += nb;
+  }
+  return count;
+}
+
+// Any triangle: row by row the span [lo, hi] that passes all three edges
+// (EdgeBound), filled by fill_span_recip or fill_span_exact.
+long long raster_spans(FrameBuffer& fb, const RasterTriangle& t, std::int64_t dmax) {
+  const Plane& pl = t.pl;
+  EdgeBound eb[3] = {{t.v[0], t.v[1], t.ymin}, {t.v[1], t.v[2], t.ymin}, {t.v[2], t.v[0], t.ymin}};
+  const std::int64_t d2 = 2 * pl.den;
+  const std::int64_t qa = t.recip ? 0 : floor_div(2 * pl.a, d2), ra = 2 * pl.a - qa * d2;  // 0 <= ra < d2
+  long long count = 0;
+  for (int y = t.ymin; y <= t.ymax; ++y) {
+    if (y > t.ymin)
+      for (auto& b : eb) b.next_row();
+    std::int64_t lo = t.xmin, hi = t.xmax;
+    for (const auto& b : eb) {
+      if (b.kind > 0) lo = std::max(lo, b.bound());
+      else if (b.kind < 0) hi = std::min(hi, b.bound());
+      else if (b.c < b.need) hi = -1;
+    }
+    if (lo > hi) continue;
+    const std::int64_t n = 2 * (pl.a * lo + pl.b * y + pl.c) + pl.den;
+    std::uint32_t* row = &fb.words[fb.idx(0, y)];
+    if (t.recip) {
+      fill_span_recip(row + lo, row + hi + 1, static_cast<std::uint64_t>(n), 2 * pl.a, t.inv);
+    } else {
+      const std::int64_t q = floor_div(n, d2);
+      fill_span_exact(row + lo, row + hi + 1, q, n - q * d2, qa, ra, d2, dmax);
+    }
+    count += hi - lo + 1;
+  }
+  return count;
+}
+
+// Bounding boxes up to this many pixels are scanned whole (raster_box).
+constexpr long long kBoxScanMaxPixels = 96;
+
+}  // namespace
+
 PriorStats rasterize_prior(FrameBuffer& fb, const std::vector<SupportPoint>& pts, const std::vector<Triangle>& tris,
                            int disp_num, const HostParams& h) {
   fb.clear_prior();
@@ -191,7 +268,9 @@ PriorStats rasterize_prior(FrameBuffer& fb, const std::vector<SupportPoint>& pts
   // Triangles by their top row (counting sort), so that the frame is
   // written in a sliding window of rows rather than all over: the order of
   // the triangles does not change the result (each pixel has one owner).
-  std::vector<int> start(static_cast<std::size_t>(std::max(fb.height, 0)) + 2, 0), order(tris.size());
+  static thread_local std::vector<int> start, order;  // kept: no page faults per frame
+  start.assign(static_cast<std::size_t>(std::max(fb.height, 0)) + 2, 0);
+  order.resize(tris.size());
   const auto top_row = [&](const Triangle& t) {
     return std::clamp(std::min({pts[t[0]].y, pts[t[1]].y, pts[t[2]].y}), 0, fb.height);
   };
@@ -199,48 +278,31 @@ PriorStats rasterize_prior(FrameBuffer& fb, const std::vector<SupportPoint>& pts
   for (std::size_t y = 1; y < start.size(); ++y) start[y] += start[y - 1];
   for (std::size_t i = 0; i < tris.size(); ++i) order[start[top_row(tris[i])]++] = static_cast<int>(i);
   for (const int ti : order) {
+    RasterTriangle rt;
     const Triangle& t = tris[ti];
-    const SupportPoint& v0 = pts[t[0]];
-    SupportPoint v1 = pts[t[1]], v2 = pts[t[2]];
-    const std::int64_t o = edge_fn(v0, v1, v2.x, v2.y);
+    rt.v[0] = pts[t[0]];
+    rt.v[1] = pts[t[1]];
+    rt.v[2] = pts[t[2]];
+    const std::int64_t o = edge_fn(rt.v[0], rt.v[1], rt.v[2].x, rt.v[2].y);
     if (o == 0) continue;
-    if (o < 0) std::swap(v1, v2);
-    const Plane pl = fit_plane(v0, v1, v2);
-    if (!plane_slope_ok(pl, h)) continue;
+    if (o < 0) std::swap(rt.v[1], rt.v[2]);
+    const SupportPoint &v0 = rt.v[0], &v1 = rt.v[1], &v2 = rt.v[2];
+    rt.pl = fit_plane(v0, v1, v2);
+    if (!plane_slope_ok(rt.pl, h)) continue;
     ++st.valid_planes;
-    const int ymin = std::max(0, std::min({v0.y, v1.y, v2.y}));
-    const int ymax = std::min(fb.height - 1, std::max({v0.y, v1.y, v2.y}));
-    const int xmin = std::max(0, std::min({v0.x, v1.x, v2.x}));
-    const int xmax = std::min(fb.width - 1, std::max({v0.x, v1.x, v2.x}));
-    if (ymin > ymax || xmin > xmax) continue;
-    EdgeBound eb[3] = {{v0, v1, ymin}, {v1, v2, ymin}, {v2, v0, ymin}};
-    const std::int64_t d2 = 2 * pl.den;
-    const std::int64_t qa = floor_div(2 * pl.a, d2), ra = 2 * pl.a - qa * d2;  // 0 <= ra < d2
+    rt.ymin = std::max(0, std::min({v0.y, v1.y, v2.y}));
+    rt.ymax = std::min(fb.height - 1, std::max({v0.y, v1.y, v2.y}));
+    rt.xmin = std::max(0, std::min({v0.x, v1.x, v2.x}));
+    rt.xmax = std::min(fb.width - 1, std::max({v0.x, v1.x, v2.x}));
+    if (rt.ymin > rt.ymax || rt.xmin > rt.xmax) continue;
     // Inside the closed triangle the plane lies between the vertices' d, so
-    // with every vertex d in 0..dmax, mu needs no clamp and N < 256 d2.
-    const bool recip = std::min({v0.d, v1.d, v2.d}) >= 0 && std::max({v0.d, v1.d, v2.d}) <= dmax &&
-                       dmax <= 255 && d2 <= kRecipMaxDen2;
-    const std::uint64_t inv = recip ? (std::uint64_t{1} << kRecipShift) / static_cast<std::uint64_t>(d2) + 1 : 0;
-    for (int y = ymin; y <= ymax; ++y) {
-      if (y > ymin)
-        for (auto& b : eb) b.next_row();
-      std::int64_t lo = xmin, hi = xmax;
-      for (const auto& b : eb) {
-        if (b.kind > 0) lo = std::max(lo, b.bound());
-        else if (b.kind < 0) hi = std::min(hi, b.bound());
-        else if (b.c < b.need) hi = -1;
-      }
-      if (lo > hi) continue;
-      const std::int64_t n = 2 * (pl.a * lo + pl.b * y + pl.c) + pl.den;
-      std::uint32_t* row = &fb.words[fb.idx(0, y)];
-      if (recip) {
-        fill_span_recip(row + lo, row + hi + 1, static_cast<std::uint64_t>(n), 2 * pl.a, inv);
-      } else {
-        const std::int64_t q = floor_div(n, d2);
-        fill_span_exact(row + lo, row + hi + 1, q, n - q * d2, qa, ra, d2, dmax);
-      }
-      st.pixels += hi - lo + 1;
-    }
+    // with every vertex d in 0..dmax, mu needs no clamp and N < 256 * 2 Den.
+    const std::int64_t d2 = 2 * rt.pl.den;
+    rt.recip = std::min({v0.d, v1.d, v2.d}) >= 0 && std::max({v0.d, v1.d, v2.d}) <= dmax && dmax <= 255 &&
+               d2 <= kRecipMaxDen2;
+    rt.inv = rt.recip ? (std::uint64_t{1} << kRecipShift) / static_cast<std::uint64_t>(d2) + 1 : 0;
+    const long long box = static_cast<long long>(rt.xmax - rt.xmin + 1) * (rt.ymax - rt.ymin + 1);
+    st.pixels += rt.recip && box <= kBoxScanMaxPixels ? raster_box(fb, rt) : raster_spans(fb, rt, dmax);
   }
   return st;
 }
