@@ -334,3 +334,22 @@ TEST_CASE("coordinates outside the exact range are rejected", "[delaunay]") {
   CHECK_THROWS_AS(delaunay_triangulate({{0, 0, 0}, {M + 1, 0, 0}, {0, 5, 0}}), std::invalid_argument);
   CHECK_THROWS_WITH(delaunay_triangulate({{0, 0, 0}, {3, -1, 0}, {0, 5, 0}}), Catch::Contains("point 1"));
 }
+
+TEST_CASE("the triangles depend on the point set only, not on the input order", "[delaunay]") {
+  // Insertion order comes from the sorted coordinates and a hash of them, so
+  // a shuffled input gives the same triangles (as coordinate triples).
+  const auto pts = random_points(1500, 300, 120, 9, true);
+  const auto as_coords = [](const std::vector<SupportPoint>& p, const std::vector<Triangle>& tris) {
+    std::set<std::array<std::pair<int, int>, 3>> out;
+    for (const Triangle& t : tris) {
+      std::array<std::pair<int, int>, 3> c{};
+      for (int k = 0; k < 3; ++k) c[k] = {p[t[k]].x, p[t[k]].y};
+      std::rotate(c.begin(), std::min_element(c.begin(), c.end()), c.end());  // keeps the orientation
+      out.insert(c);
+    }
+    return out;
+  };
+  auto shuffled = pts;
+  std::shuffle(shuffled.begin(), shuffled.end(), std::mt19937(5));
+  CHECK(as_coords(pts, delaunay_triangulate(pts)) == as_coords(shuffled, delaunay_triangulate(shuffled)));
+}
