@@ -235,28 +235,33 @@ class Mesh {
   // two edges opposite the new vertex need rechecking after a flip; in
   // general (all4) all four sides of the flipped quad do.
   void legalize(bool all4) {
+    static constexpr int kNext[3] = {1, 2, 0}, kPrev[3] = {2, 0, 1};
     while (!stack_.empty()) {
       const int e = stack_.pop();
-      const int f = twin(e);
+      int* T = d_ + 2 * (e & ~3);  // the record of e's triangle
+      const int ke = e & 3, f = T[4 + ke];
       if (f < 0) continue;
+      int* U = d_ + 2 * (f & ~3);
+      const int kf = f & 3, ken = kNext[ke], kfn = kNext[kf];
       // T = [A, B, P] (e = A -> B), U = [B, A, Q] (f = B -> A).
-      const int en = next_edge(e), fn = next_edge(f);
-      const int A = vert(e), B = vert(en), P = vert(prev_edge(e)), Q = vert(prev_edge(f));
+      const int A = T[ke], B = T[ken], P = T[kPrev[ke]], Q = U[kPrev[kf]];
       if (in_circle(p_[A], p_[B], p_[P], p_[Q]) <= 0) continue;
       // Flip A-B to P-Q: T -> [A, Q, P], U -> [B, P, Q].
-      const int tAQ = twin(fn), tBP = twin(en);
-      vert(en) = Q;
-      vert(fn) = P;
-      vt_[A] = tri_of(e);  // T = [A, Q, P]
-      vt_[B] = tri_of(f);  // U = [B, P, Q]
+      const int en = (e & ~3) | ken, fn = (f & ~3) | kfn;
+      const int tAQ = U[4 + kfn], tBP = T[4 + ken];
+      T[ken] = Q;
+      U[kfn] = P;
+      vt_[A] = e >> 2;
+      vt_[B] = f >> 2;
       link(e, tAQ);
       link(f, tBP);
-      link(en, fn);
+      T[4 + ken] = fn;
+      U[4 + kfn] = en;
       ++flips_;
       stack_.push(e);
-      stack_.push(prev_edge(f));
+      stack_.push((f & ~3) | kPrev[kf]);
       if (all4) {
-        stack_.push(prev_edge(e));
+        stack_.push((e & ~3) | kPrev[ke]);
         stack_.push(f);
       }
     }
