@@ -92,16 +92,24 @@ module dense_core #(
   localparam int unsigned MetaWidth  = 3 + DispWidth + ColWidth + RowWidth;
 
   // ---- configuration -------------------------------------------------------
-  logic [DimWidth-1:0]  w_q, h_q;
-  logic [8:0]           dnum_q;
-  logic [6:0]           g_q;
+  // START is checked one cycle late (cfg_ok_q is registered), so the range
+  // compares stay off the control paths; the register block cannot change
+  // the configuration between the START write and the next cycle.
+  logic [DimWidth-1:0]  w_q, h_q, wm1_q, hm1_q;
+  logic [DispWidth-1:0] dmax_lim_q;            // DISP_NUM - 1
+  logic [6:0]           g_q, gm1_q;
   logic [2:0]           radius_q;
   logic [63:0]          pen_q;
   logic [7:0]           pen_out_q, lr_thresh_q;
   logic                 lr_en_q;
   logic [PriorAddr-1:0] prior_delay_q;
+  // Centre positions where a row/column flag changes (the step after).
+  logic [DimWidth-1:0]        col_iend_q;      // W - rd - 1
+  logic signed [PosWidth-1:0] row_iend_q;      // H - rd - 1
+  logic signed [PosWidth-1:0] row_pre_last_q;  // H - 2
+  logic signed [PosWidth-1:0] row_last_q;      // H - 1
 
-  logic cfg_ok, go;
+  logic cfg_ok, cfg_ok_q, start_q, go;
   assign cfg_ok = width_i >= 16'(DenseWindow) && width_i <= 16'(MaxWidth) &&
                   height_i >= 16'(DenseWindow) && height_i <= 16'(MaxHeight) &&
                   disp_num_i >= 16'd16 && disp_num_i <= 16'(NumDisp) &&
@@ -110,21 +118,38 @@ module dense_core #(
                   plane_radius_i <= 8'(MaxPlaneRadius);
 
   logic busy_q, run_q;
-  assign go           = start_i && !busy_q && cfg_ok;
-  assign err_config_o = start_i && !busy_q && !cfg_ok;
+  assign go           = start_q && cfg_ok_q;
+  assign err_config_o = start_q && !cfg_ok_q;
+
+  always_ff @(posedge clk_i) begin
+    if (!rst_ni) begin
+      start_q  <= 1'b0;
+      cfg_ok_q <= 1'b0;
+    end else begin
+      start_q  <= start_i && !busy_q && !start_q;
+      cfg_ok_q <= cfg_ok;
+    end
+  end
 
   always_ff @(posedge clk_i) begin
     if (go) begin
-      w_q           <= DimWidth'(width_i);
-      h_q           <= DimWidth'(height_i);
-      dnum_q        <= 9'(disp_num_i);
-      g_q           <= 7'(grid_size_i);
-      radius_q      <= 3'(plane_radius_i);
-      pen_q         <= pen_i;
-      pen_out_q     <= pen_out_i;
-      lr_en_q       <= lr_en_i;
-      lr_thresh_q   <= lr_thresh_i;
-      prior_delay_q <= PriorAddr'(32'(Rd) * 32'(width_i) + 32'(Rd + Sh - 2));
+      w_q            <= DimWidth'(width_i);
+      h_q            <= DimWidth'(height_i);
+      wm1_q          <= DimWidth'(width_i - 1'b1);
+      hm1_q          <= DimWidth'(height_i - 1'b1);
+      dmax_lim_q     <= DispWidth'(disp_num_i - 1'b1);
+      g_q            <= 7'(grid_size_i);
+      gm1_q          <= 7'(grid_size_i - 1'b1);
+      radius_q       <= 3'(plane_radius_i);
+      pen_q          <= pen_i;
+      pen_out_q      <= pen_out_i;
+      lr_en_q        <= lr_en_i;
+      lr_thresh_q    <= lr_thresh_i;
+      prior_delay_q  <= PriorAddr'(32'(Rd) * 32'(width_i) + 32'(Rd + Sh - 2));
+      col_iend_q     <= DimWidth'(width_i - 16'(Rd + 1));
+      row_iend_q     <= PosWidth'(height_i - 16'(Rd + 1));
+      row_pre_last_q <= PosWidth'(height_i - 16'd2);
+      row_last_q     <= PosWidth'(height_i - 16'd1);
     end
   end
 
@@ -150,7 +175,7 @@ module dense_core #(
   assign pix_ok    = !need_pix || (pin_valid && !drop_q);
   assign pin_ready = drop_q || (run_q && need_pix && grid_ok && out_ok);
   assign take_pix  = adv && need_pix;
-  assign in_last   = in_x_q == w_q - 1'b1 && in_y_q == h_q - 1'b1;
+  assign in_last   = in_x_q == wm1_q && in_y_q == hm1_q;
   assign pix       = take_pix ? pin_data : 32'd0;
   logic [6:0] pix_flags_unused;   // prior flag bits 1..7 are reserved (0)
   assign pix_flags_unused = pix[31:25];
@@ -173,7 +198,7 @@ module dense_core #(
       end else if (adv && !past_end_q) begin
         if (in_last) past_end_q <= 1'b1;
         if (take_pix && pin_last && !in_last) short_q <= 1'b1;
-        if (in_x_q == w_q - 1'b1) begin
+        if (in_x_q == wm1_q) begin
           in_x_q <= '0;
           in_y_q <= in_y_q + 1'b1;
         end else begin
@@ -186,34 +211,60 @@ module dense_core #(
   end
 
   // ---- stage 0: census centre position -------------------------------------
-  logic signed [PosWidth-1:0] cx_q, cy_q;
-  logic [6:0]          remx_q, remy_q;
-  logic [ColWidth-1:0] gx_q;
-  logic [RowWidth-1:0] gy_q;
+  // Position counters and flags kept as registers that change on equality
+  // events, so that no magnitude compare sits on the step-enable path.
+  logic [DimWidth-1:0]        cx_q;
+  logic signed [PosWidth-1:0] cy_q;
+  logic                 icol_q, erow_q, irow_q, lrow_q;  // interior col; emit/interior/last row
+  logic [DispWidth-1:0] dmax_q;                          // min(cx - rd, DISP_NUM - 1)
+  logic [6:0]           remx_q, remy_q;
+  logic [ColWidth-1:0]  gx_q;
+  logic [RowWidth-1:0]  gy_q;
+  logic                 wrap;
+
+  assign wrap = cx_q == wm1_q;
 
   always_ff @(posedge clk_i) begin
-    if (go) begin
-      // p = -(rd*W + rd) = (-rd-1)*W + (W - rd)
-      cx_q <= PosWidth'(width_i) - PosWidth'(Rd);
-      cy_q <= -PosWidth'(Rd + 1);
+    if (!rst_ni) begin
+      erow_q <= 1'b0;
+      lrow_q <= 1'b0;
+    end else if (go) begin
+      // p = -(rd*W + rd) = (-rd-1)*W + (W - rd): no row flag is set.
+      cx_q   <= DimWidth'(width_i - 16'(Rd));
+      cy_q   <= -PosWidth'(Rd + 1);
+      icol_q <= 1'b0;
+      erow_q <= 1'b0;
+      irow_q <= 1'b0;
+      lrow_q <= 1'b0;
     end else if (adv) begin
-      if (cx_q == w_s - 1) begin
+      if (wrap) begin
         cx_q   <= '0;
+        icol_q <= 1'b0;   // rd >= 1
+        dmax_q <= '0;
         gx_q   <= '0;
         remx_q <= '0;
         cy_q   <= cy_q + 1;
+        if (cy_q == -1) erow_q <= 1'b1;
+        else if (cy_q == row_last_q) erow_q <= 1'b0;
+        if (cy_q == PosWidth'(Rd) - 1) irow_q <= 1'b1;
+        else if (cy_q == row_iend_q) irow_q <= 1'b0;
+        if (cy_q == row_pre_last_q) lrow_q <= 1'b1;
+        else if (cy_q == row_last_q) lrow_q <= 1'b0;
         if (cy_q == -1) begin
           gy_q   <= '0;
           remy_q <= '0;
-        end else if (remy_q == g_q - 1'b1) begin
+        end else if (remy_q == gm1_q) begin
           gy_q   <= gy_q + 1'b1;
           remy_q <= '0;
         end else begin
           remy_q <= remy_q + 1'b1;
         end
       end else begin
-        cx_q <= cx_q + 1;
-        if (remx_q == g_q - 1'b1) begin
+        cx_q <= cx_q + 1'b1;
+        if (cx_q == DimWidth'(Rd - 1)) icol_q <= 1'b1;
+        else if (cx_q == col_iend_q) icol_q <= 1'b0;
+        if (icol_q && dmax_q != dmax_lim_q) dmax_q <= dmax_q + 1'b1;
+        if (remx_q == gm1_q) begin
           gx_q   <= gx_q + 1'b1;
           remx_q <= '0;
         end else begin
@@ -224,21 +275,16 @@ module dense_core #(
   end
 
   logic emit0, last0, interior0;
-  logic signed [PosWidth-1:0] xoff0;
   logic [DispWidth-1:0] dmax0;
-  logic signed [PosWidth-1:0] w_s, h_s, rd_s, dnum_s;
-  assign w_s       = $signed(PosWidth'(w_q));
-  assign h_s       = $signed(PosWidth'(h_q));
-  assign rd_s      = $signed(PosWidth'(Rd));
-  assign dnum_s    = $signed(PosWidth'(dnum_q));
-  assign emit0     = cy_q >= 0 && cy_q < h_s;
-  assign last0     = cx_q == w_s - 1 && cy_q == h_s - 1;
-  assign interior0 = cx_q >= rd_s && cx_q < w_s - rd_s && cy_q >= rd_s && cy_q < h_s - rd_s;
-  assign xoff0     = cx_q - rd_s;
-  assign dmax0     = (xoff0 >= dnum_s - 1) ? DispWidth'(dnum_q - 1'b1) : DispWidth'(xoff0);
+  assign emit0     = erow_q;
+  assign last0     = lrow_q && wrap;
+  assign interior0 = icol_q && irow_q;
+  assign dmax0     = dmax_q;
 
+  // The centre's cell row is never beyond the rows loaded (it only enters
+  // row g once rows_loaded > g), so "loaded" is an equality test.
   logic [RowWidth-1:0] rows_loaded;
-  assign grid_ok = !emit0 || rows_loaded > gy_q;
+  assign grid_ok = !emit0 || rows_loaded != gy_q;
 
   // Stage metadata pipe 1 .. Sh-1: {emit, last, interior, dmax, gx, gy}.
   logic [MetaWidth-1:0] meta_q [1:Sh-1];
@@ -258,17 +304,21 @@ module dense_core #(
   assign {emit_r, last_r, interior_r, dmax_r, gx_r, gy_r} = meta_q[Sh-1];
 
   // ---- grid masks ------------------------------------------------------------
+  // The buffer starts one cycle after go, once w_q/h_q/g_q hold the new
+  // frame (stage 0 needs no mask before it has stepped rd rows).
   logic [RowWidth-1:0] read_row_q;
   logic [NumDisp-1:0]  mask;
+  logic                grid_start_q;
   always_ff @(posedge clk_i) begin
     if (!rst_ni || go) read_row_q <= '0;
     else if (adv && emit_r) read_row_q <= gy_r;
+    grid_start_q <= rst_ni && go;
   end
 
   dense_grid_buffer #(.NumDisp(NumDisp), .MaxGridCols(MaxGridCols), .DimWidth(DimWidth),
                       .RowWidth(RowWidth)) u_grid (
     .clk_i, .rst_ni,
-    .start_i(go), .width_i(w_q), .height_i(h_q), .grid_size_i(g_q),
+    .start_i(grid_start_q), .width_i(w_q), .height_i(h_q), .grid_size_i(g_q),
     .s_axis_grid_tvalid, .s_axis_grid_tready, .s_axis_grid_tdata, .s_axis_grid_tlast,
     .read_row_i(read_row_q), .rows_loaded_o(rows_loaded),
     .rd_en_i(adv), .rd_bank_i(gy_r[0]), .rd_col_i(gx_r), .mask_o(mask),

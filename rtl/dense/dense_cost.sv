@@ -37,12 +37,25 @@ module dense_cost #(
   // step k + 2
   output logic [NumDisp*CostWidth-1:0]  cost_o
 );
+  // Lane d = 16 q + c. Range tests of d against per-pixel bounds split into
+  // a shared part per block q and per column c, so each lane needs one
+  // 6-input function: lo <= d iff q > lo_q, or q = lo_q and c >= lo_c.
+  localparam int unsigned Blocks = (NumDisp + 15) / 16;
+
   logic [NumDisp-1:0] near_d, near_q;   // prior present and |d - mu| <= 7
   logic [NumDisp-1:0] le_d, le_q;       // interior and d <= dmax
   logic [15:0]        band_d, band_q;   // rotated: |off| <= PLANE_RADIUS
   logic [127:0]       pen_d, pen_q;     // rotated: penalty for d % 16 = c
 
   logic [3:0] off_m, off_a;
+  logic signed [10:0] lo, hi;           // mu - 7, mu + 7
+  logic [Blocks-1:0]  q_gt_lo, q_eq_lo, q_lt_hi, q_eq_hi, q_lt_dm, q_eq_dm;
+  logic [15:0]        c_ge_lo, c_le_hi, c_le_dm;
+  logic [7:0]         dmax8;
+
+  assign lo    = $signed({3'b000, mu_i}) - 11'sd7;
+  assign hi    = $signed({3'b000, mu_i}) + 11'sd7;
+  assign dmax8 = 8'(dmax_i);
 
   always_comb begin
     off_m = '0;
@@ -52,10 +65,22 @@ module dense_cost #(
       off_a = off_m[3] ? 4'd0 - off_m : off_m;  // |d - mu| when |d - mu| <= 7
       band_d[c] = !off_a[3] && off_a[2:0] <= plane_radius_i;
       pen_d[8*c +: 8] = band_d[c] ? pen_i[8*off_a[2:0] +: 8] : pen_out_i;
+      c_ge_lo[c] = 4'(c) >= lo[3:0];
+      c_le_hi[c] = 4'(c) <= hi[3:0];
+      c_le_dm[c] = 4'(c) <= dmax8[3:0];
+    end
+    for (int q = 0; q < Blocks; q++) begin
+      q_gt_lo[q] = mu_valid_i && (lo < 0 || $signed(11'(q)) > (lo >>> 4));
+      q_eq_lo[q] = mu_valid_i && lo >= 0 && $signed(11'(q)) == (lo >>> 4);
+      q_lt_hi[q] = mu_valid_i && $signed(11'(q)) < (hi >>> 4);
+      q_eq_hi[q] = mu_valid_i && $signed(11'(q)) == (hi >>> 4);
+      q_lt_dm[q] = interior_i && 4'(q) < dmax8[7:4];
+      q_eq_dm[q] = interior_i && 4'(q) == dmax8[7:4];
     end
     for (int d = 0; d < NumDisp; d++) begin
-      near_d[d] = mu_valid_i && 10'(d) <= 10'(mu_i) + 10'd7 && 10'(mu_i) <= 10'(d) + 10'd7;
-      le_d[d]   = interior_i && DispWidth'(d) <= dmax_i;
+      near_d[d] = (q_gt_lo[d / 16] || (q_eq_lo[d / 16] && c_ge_lo[d % 16])) &&
+                  (q_lt_hi[d / 16] || (q_eq_hi[d / 16] && c_le_hi[d % 16]));
+      le_d[d]   = q_lt_dm[d / 16] || (q_eq_dm[d / 16] && c_le_dm[d % 16]);
     end
   end
 

@@ -48,25 +48,27 @@ module dense_grid_buffer #(
   localparam int unsigned MaskWidth = 64 * Words;
   localparam int unsigned AddrWidth = ColWidth + 1;
 
-  logic [MaskWidth-1:0] mem [0:(1 << AddrWidth)-1];
-  logic [MaskWidth-1:0] rd_q;
+  logic [NumDisp-1:0] mem [0:(1 << AddrWidth)-1];
+  logic [NumDisp-1:0] rd_q;
 
   logic                active_q, zero_q, drop_q;
   logic [$clog2(Words+1)-1:0] word_q;
   logic [ColWidth-1:0] col_q;
-  logic [DimWidth-1:0] colbase_q, rowbase_q;
-  logic [RowWidth-1:0] row_q;
+  logic [DimWidth-1:0] cols_left_q, rows_left_q;  // pixels from this cell to the row/column end
+  logic [RowWidth-1:0] row_q, limit_q;             // limit: the reader's row + 2
 
   logic room, take, last_word, last_col, last_row, last_beat;
   logic [63:0] beat;
   logic [MaskWidth-1:0] cell_word;
 
-  // Row r may be written once the reader is at row r-1 or later.
-  assign room      = (RowWidth+1)'(row_q) < (RowWidth+1)'(read_row_i) + (RowWidth+1)'(2);
+  // Row r may be written once the reader is at row r-1 or later. limit_q
+  // follows read_row_i one cycle late (it only grows, so late is safe) and
+  // row_q never passes it, so the test is an equality.
+  assign room      = row_q != limit_q;
   assign take      = active_q && room && !drop_q && (zero_q || s_axis_grid_tvalid);
   assign last_word = word_q == ($clog2(Words+1))'(Words - 1);
-  assign last_col  = (DimWidth+1)'(colbase_q) + (DimWidth+1)'(grid_size_i) >= (DimWidth+1)'(width_i);
-  assign last_row  = (DimWidth+1)'(rowbase_q) + (DimWidth+1)'(grid_size_i) >= (DimWidth+1)'(height_i);
+  assign last_col  = cols_left_q <= DimWidth'(grid_size_i);
+  assign last_row  = rows_left_q <= DimWidth'(grid_size_i);
   assign last_beat = last_word && last_col && last_row;
   assign beat      = zero_q ? 64'd0 : s_axis_grid_tdata;
 
@@ -76,11 +78,16 @@ module dense_grid_buffer #(
   if (Words > 1) begin : g_stage
     logic [64*(Words-1)-1:0] stage_q;
     always_ff @(posedge clk_i) begin
-      if (take && !last_word) stage_q[64*word_q +: 64] <= beat;
+      for (int k = 0; k < Words - 1; k++)
+        if (take && word_q == ($clog2(Words+1))'(k)) stage_q[64*k +: 64] <= beat;
     end
     assign cell_word = {beat, stage_q};
   end else begin : g_single
     assign cell_word = beat;
+  end
+  if (MaskWidth > NumDisp) begin : g_pad
+    logic [MaskWidth-NumDisp-1:0] pad_unused;  // bits of the last beat above D
+    assign pad_unused = cell_word[MaskWidth-1:NumDisp];
   end
 
   always_ff @(posedge clk_i) begin
@@ -90,31 +97,31 @@ module dense_grid_buffer #(
       drop_q    <= 1'b0;
       word_q    <= '0;
       col_q     <= '0;
-      colbase_q <= '0;
-      rowbase_q <= '0;
       row_q     <= '0;
+      limit_q   <= RowWidth'(2);
     end else begin
+      limit_q <= start_i ? RowWidth'(2) : read_row_i + RowWidth'(2);
       if (start_i) begin
-        active_q  <= 1'b1;
-        zero_q    <= 1'b0;
-        word_q    <= '0;
-        col_q     <= '0;
-        colbase_q <= '0;
-        rowbase_q <= '0;
-        row_q     <= '0;
+        active_q    <= 1'b1;
+        zero_q      <= 1'b0;
+        word_q      <= '0;
+        col_q       <= '0;
+        row_q       <= '0;
+        cols_left_q <= width_i;
+        rows_left_q <= height_i;
       end else if (take) begin
         if (!zero_q && s_axis_grid_tlast && !last_beat) zero_q <= 1'b1;
         if (last_word) begin
           word_q <= '0;
           if (last_col) begin
-            col_q     <= '0;
-            colbase_q <= '0;
-            row_q     <= row_q + 1'b1;
-            rowbase_q <= rowbase_q + DimWidth'(grid_size_i);
+            col_q       <= '0;
+            cols_left_q <= width_i;
+            row_q       <= row_q + 1'b1;
+            rows_left_q <= rows_left_q - DimWidth'(grid_size_i);
             if (last_row) active_q <= 1'b0;
           end else begin
-            col_q     <= col_q + 1'b1;
-            colbase_q <= colbase_q + DimWidth'(grid_size_i);
+            col_q       <= col_q + 1'b1;
+            cols_left_q <= cols_left_q - DimWidth'(grid_size_i);
           end
         end else begin
           word_q <= word_q + 1'b1;
@@ -130,15 +137,16 @@ module dense_grid_buffer #(
   assign err_long_o  = take && !zero_q && last_beat && !s_axis_grid_tlast;
 
   always_ff @(posedge clk_i) begin
-    if (take && last_word) mem[{row_q[0], col_q}] <= cell_word;
+    if (take && last_word) mem[{row_q[0], col_q}] <= cell_word[NumDisp-1:0];
     if (rd_en_i) rd_q <= mem[{rd_bank_i, rd_col_i}];
   end
 
-  assign mask_o = rd_q[NumDisp-1:0];
+  assign mask_o = rd_q;
 
 `ifndef SYNTHESIS
   // The writer never overruns the bank the reader may still use.
   a_no_overrun : assert property (@(posedge clk_i) disable iff (!rst_ni)
     take |-> (RowWidth+1)'(row_q) <= (RowWidth+1)'(read_row_i) + (RowWidth+1)'(1));
+  a_limit : assert property (@(posedge clk_i) disable iff (!rst_ni) row_q <= limit_q);
 `endif
 endmodule

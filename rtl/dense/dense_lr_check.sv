@@ -16,7 +16,7 @@
 // Timing:     cost_i at step k (lane d at [d*CostWidth +: CostWidth], all ones
 //             = not a candidate); the left result of the pixel whose costs
 //             came at step k must be presented at step k + D + 1; its
-//             verdict comes one step later (ok_o, disp_o, user_o).
+//             verdict comes two steps later (ok_o, disp_o, user_o).
 // No reset (pure datapath: stale entries only ever meet non-candidates).
 module dense_lr_check #(
   parameter int unsigned NumDisp   = 128,
@@ -67,6 +67,8 @@ module dense_lr_check #(
   logic [DispWidth-1:0] dl_q;
   logic [UserWidth-1:0] user_q;
   logic                 last_slot_present;
+  logic [DispWidth:0]   thresh_c;   // LR_THRESH clamped to D (larger never differs)
+  assign thresh_c = 9'(lr_thresh_i) > 9'(NumDisp) ? (DispWidth+1)'(NumDisp) : (DispWidth+1)'(lr_thresh_i);
 
   assign last_slot_present = acc_cost_q[(NumDisp-1)*CostWidth +: CostWidth] != '1;
 
@@ -81,9 +83,23 @@ module dense_lr_check #(
     end
   end
 
-  logic [DispWidth-1:0] diff;
-  assign diff   = dr_q[DispWidth-1:0] >= dl_q ? dr_q[DispWidth-1:0] - dl_q : dl_q - dr_q[DispWidth-1:0];
-  assign ok_o   = dl_valid_q && (!lr_en_i || (dr_q[DispWidth] && 9'(diff) <= 9'(lr_thresh_i)));
-  assign disp_o = dl_q;
-  assign user_o = user_q;
+  // Verdict, registered: |dR - dL| <= LR_THRESH as dL - T <= dR <= dL + T.
+  logic signed [DispWidth+1:0] dr_s, lo_s, hi_s;
+  logic                        ok_q;
+  logic [DispWidth-1:0]        disp_q;
+  logic [UserWidth-1:0]        user_o_q;
+  assign dr_s = $signed({2'b00, dr_q[DispWidth-1:0]});
+  assign lo_s = $signed({2'b00, dl_q}) - $signed({1'b0, thresh_c});
+  assign hi_s = $signed({2'b00, dl_q}) + $signed({1'b0, thresh_c});
+
+  always_ff @(posedge clk_i) begin
+    if (en_i) begin
+      ok_q     <= dl_valid_q && (!lr_en_i || (dr_q[DispWidth] && dr_s >= lo_s && dr_s <= hi_s));
+      disp_q   <= dl_q;
+      user_o_q <= user_q;
+    end
+  end
+  assign ok_o   = ok_q;
+  assign disp_o = disp_q;
+  assign user_o = user_o_q;
 endmodule
