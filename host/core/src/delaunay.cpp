@@ -46,7 +46,7 @@ inline std::int64_t in_circle(const Pt& a, const Pt& b, const Pt& c, const Pt& d
 struct Workspace {
   std::vector<std::uint64_t> key;
   std::vector<Pt> p;
-  std::vector<int> orig, hull, order, start, col_vertex, round_vertex, per_round, off;
+  std::vector<int> orig, hull, order, start, cell_vertex, col_vertex, round_vertex, per_round, off;
   std::vector<std::uint8_t> round;
   std::vector<char> is_hull;
   std::vector<int> d, vt, stack;
@@ -430,9 +430,15 @@ void delaunay_triangulate(const std::vector<SupportPoint>& pts, std::vector<Tria
   // <= 2m - 5 triangles.
   Mesh mesh(ws, p, 2 * m);
   mesh.init_convex(hull);
-  // Where to start each walk: at a triangle of the previous point of the
-  // same round, or of the round's last point in the same 16-pixel column (a
-  // row or a few above), whichever is nearer.
+  // Where to start each walk: at a triangle of the last vertex inserted in
+  // the point's grid cell (cells about 1.5 point spacings wide; coarser
+  // rounds have usually put one there already), else of the nearer of the
+  // round's previous vertex and its last one in the same 16-pixel column.
+  int shift = 0;
+  while (shift < 10 && (std::int64_t{4} << (2 * shift)) * m < 9 * area) ++shift;
+  const int gw = ((max_x - min_x) >> shift) + 1;
+  std::vector<int>& cell_vertex = ws.cell_vertex;
+  cell_vertex.assign(static_cast<std::size_t>(gw) * (((max_y - min_y) >> shift) + 1), -1);
   const int cols = (max_x >> 4) + 1;
   std::vector<int>& col_vertex = ws.col_vertex;
   std::vector<int>& round_vertex = ws.round_vertex;
@@ -440,12 +446,16 @@ void delaunay_triangulate(const std::vector<SupportPoint>& pts, std::vector<Tria
   round_vertex.assign(levels + 1, -1);
   for (int v : order) {
     const Pt at = p[v];
+    int& gv = cell_vertex[static_cast<std::size_t>((at.y - min_y) >> shift) * gw + ((at.x - min_x) >> shift)];
     int& cv = col_vertex[static_cast<std::size_t>(round[v]) * cols + (at.x >> 4)];
     int& rv = round_vertex[round[v]];
-    const auto dist = [&](int u) { return u < 0 ? 1 << 30 : std::abs(p[u].x - at.x) + std::abs(p[u].y - at.y); };
-    const int from = dist(cv) <= dist(rv) ? cv : rv;
+    int from = gv;
+    if (from < 0) {
+      const auto dist = [&](int u) { return u < 0 ? 1 << 30 : std::abs(p[u].x - at.x) + std::abs(p[u].y - at.y); };
+      from = dist(cv) <= dist(rv) ? cv : rv;
+    }
     mesh.insert(v, mesh.triangle_of(from >= 0 ? from : hull[0]));
-    cv = rv = v;
+    gv = cv = rv = v;
   }
   st.flips = mesh.flips();
   st.walk_steps = mesh.walk_steps();
