@@ -16,6 +16,16 @@ function(elas_verilate target)
     PREFIX ${V_PREFIX}
     INCLUDE_DIRS ${ELAS_RTL_DIR}/common
     VERILATOR_ARGS ${ELAS_VERILATOR_ARGS} ${V_ARGS})
+  # Verilator's own runtime is not -Wextra clean: include its headers as
+  # system headers, and compile its runtime sources (verilated.cpp, ...,
+  # which find the headers beside themselves) without our warning flags.
+  target_include_directories(${target} SYSTEM PRIVATE ${VERILATOR_ROOT}/include ${VERILATOR_ROOT}/include/vltstd)
+  get_target_property(srcs ${target} SOURCES)
+  foreach(src ${srcs})
+    if(src MATCHES "^${VERILATOR_ROOT}/include/")
+      set_source_files_properties(${src} TARGET_DIRECTORY ${target} PROPERTIES COMPILE_OPTIONS "-Wno-unused-parameter")
+    endif()
+  endforeach()
 endfunction()
 
 # Testbench support shared by every bench: AXI-Stream source/sink/monitor,

@@ -14,3 +14,11 @@ if(TARGET elas-soc)
            COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/test_spec12.sh $<TARGET_FILE:elas-soc> ${CMAKE_SOURCE_DIR}/../shared/datasets)
   set_tests_properties(accuracy.spec12_dev_pairs PROPERTIES SKIP_RETURN_CODE 77)
 endif()
+
+# Tests of the OpenCV edge (evaluation, image I/O).
+if(TARGET elas_cv)
+  add_executable(elas_cv_tests cv/test_evaluate.cpp)
+  target_link_libraries(elas_cv_tests PRIVATE elas_cv elas_catch_main)
+  target_compile_options(elas_cv_tests PRIVATE ${ELAS_WARNINGS})
+  catch_discover_tests(elas_cv_tests)
+endif()
