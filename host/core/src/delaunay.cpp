@@ -275,16 +275,24 @@ class Mesh {
   long long flips_ = 0, steps_ = 0;
 };
 
-// Strictly convex hull of points sorted lexicographically, with orient > 0.
-void convex_hull(const std::vector<Pt>& p, std::vector<int>& h) {
+// Strictly convex hull, with orient > 0, of points sorted by (y, x): a
+// monotone chain over the candidates only, the first and last point of
+// every row (a hull corner is extreme in its row). cand: scratch.
+void convex_hull(const std::vector<Pt>& p, std::vector<int>& cand, std::vector<int>& h) {
   const int n = static_cast<int>(p.size());
-  h.resize(2 * static_cast<std::size_t>(n) + 1);
+  cand.clear();
+  for (int i = 0; i < n; ++i)
+    if (i == 0 || i == n - 1 || p[i - 1].y != p[i].y || p[i + 1].y != p[i].y) cand.push_back(i);
+  const int c = static_cast<int>(cand.size());
+  h.resize(2 * static_cast<std::size_t>(c) + 1);
   int k = 0;
-  for (int i = 0; i < n; ++i) {
+  for (int j = 0; j < c; ++j) {
+    const int i = cand[j];
     while (k >= 2 && orient(p[h[k - 2]], p[h[k - 1]], p[i]) <= 0) --k;
     h[k++] = i;
   }
-  for (int i = n - 2, lower = k + 1; i >= 0; --i) {
+  for (int j = c - 2, lower = k + 1; j >= 0; --j) {
+    const int i = cand[j];
     while (k >= lower && orient(p[h[k - 2]], p[h[k - 1]], p[i]) <= 0) --k;
     h[k++] = i;
   }
@@ -370,7 +378,7 @@ void delaunay_triangulate(const std::vector<SupportPoint>& pts, std::vector<Tria
 
   std::vector<int>& hull = ws.hull;
   hull.clear();
-  if (p.size() >= 3) convex_hull(p, hull);
+  if (p.size() >= 3) convex_hull(p, ws.order, hull);  // order: free until later
   if (hull.size() < 3) {
     st.degenerate = true;
     if (stats) *stats = st;
