@@ -6,7 +6,7 @@ ALOE      := /usr/share/doc/opencv-doc/examples/data
 DEMO_OUT  := out/demo
 ELAS      := $(BUILD)/bin/elas-soc
 
-.PHONY: all deps configure build verilate test demo synth-estimate lint clean
+.PHONY: all deps configure build verilate test demo synth-estimate lint cross clean
 
 all: build
 
@@ -36,5 +36,13 @@ synth-estimate:
 lint:
 	@scripts/lint.sh
 
+# The OpenCV-free core (reference model, geometry) and its tests for the
+# Zynq's Cortex-A9, run under qemu-arm.
+cross:
+	@scripts/install-deps.sh --cross
+	cmake -S . -B build-arm $(CMAKE_GEN) -DCMAKE_TOOLCHAIN_FILE=cmake/toolchain-armhf.cmake -DCMAKE_BUILD_TYPE=Release
+	cmake --build build-arm -j $(JOBS)
+	cd build-arm && ctest --output-on-failure -j $(JOBS)
+
 clean:
-	rm -rf $(BUILD) out
+	rm -rf $(BUILD) build-arm out
