@@ -27,7 +27,9 @@ verilate: build
 test: deps verilate
 	cd $(BUILD) && ctest --output-on-failure -j $(JOBS)
 
-demo: deps build
+# Only the tool: the verilated models are not needed for the demo.
+demo: deps configure
+	cmake --build $(BUILD) -j $(JOBS) --target elas-soc
 	@scripts/demo.sh $(ELAS) $(DEMO_OUT)
 
 synth-estimate:
