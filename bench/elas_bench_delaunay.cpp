@@ -6,6 +6,7 @@
 //   elas-bench-delaunay --generate kitti --points 20000 --seed 1 --out f.txt
 //   elas-bench-delaunay --generate lattice --step 5 --keep 0.7 --out g.txt
 //   elas-bench-delaunay --sweep            (the standard generated sets)
+//   ... --opencv                           (also OpenCV's Subdiv2D, for comparison)
 //
 // A FILE has one point "x y [d ...]" per line ('#' starts a comment); the
 // triangulation ignores the extra columns, the planes and the prior use d
@@ -16,6 +17,7 @@
 #include <ctime>
 #include <fmt/core.h>
 #include <fstream>
+#include <opencv2/imgproc.hpp>
 #include <random>
 #include <sstream>
 #include <string>
@@ -133,6 +135,29 @@ std::vector<SupportPoint> lattice(int w, int h, int step, double keep, unsigned 
   return pts;
 }
 
+// For comparison only: OpenCV's Subdiv2D (incremental, floating point), the
+// library a host program would reach for, on the same points in the same
+// order, timed the same way.
+void bench_opencv(const std::string& name, const std::vector<SupportPoint>& pts, int repeat) {
+  std::vector<cv::Point2f> fp;
+  int w = 1, h = 1;
+  for (const auto& p : pts) {
+    fp.emplace_back(static_cast<float>(p.x), static_cast<float>(p.y));
+    w = std::max(w, p.x + 1);
+    h = std::max(h, p.y + 1);
+  }
+  std::size_t tris = 0;
+  const Timing t = time_ms(repeat, [&] {
+    cv::Subdiv2D sd(cv::Rect(0, 0, w, h));
+    sd.insert(fp);
+    std::vector<cv::Vec6f> list;
+    sd.getTriangleList(list);
+    tris = list.size();
+  });
+  fmt::print("{} opencv_subdiv2d n={} triangles={} median_ms={:.3f} min_ms={:.3f} mpts_per_s={:.2f}\n", name,
+             pts.size(), tris, t.median, t.min, pts.size() / t.median * 1e-3);
+}
+
 void bench_set(const std::string& name, const std::vector<SupportPoint>& pts, int repeat, int fw, int fh, int disp) {
   elas::DelaunayStats st;
   std::vector<elas::Triangle> tris;
@@ -172,7 +197,7 @@ int main(int argc, char** argv) {
   int points = 20000, step = 5;
   double keep = 1.0;
   unsigned seed = 1;
-  bool sweep = false;
+  bool sweep = false, opencv = false;
   app.add_option("files", files, "point files: 'x y [d]' per line");
   app.add_option("--repeat", repeat, "runs per measurement; the median is printed")->capture_default_str();
   app.add_option("--frame", frame, "frame size for the prior, WxH")->capture_default_str();
@@ -185,6 +210,7 @@ int main(int argc, char** argv) {
   app.add_option("--keep", keep, "lattice: fraction of lattice points kept")->capture_default_str();
   app.add_option("--seed", seed)->capture_default_str();
   app.add_flag("--sweep", sweep, "benchmark the standard generated sets (kitti 2k..50k, step-5 lattices)");
+  app.add_flag("--opencv", opencv, "also time OpenCV's Subdiv2D on each set (for comparison)");
   CLI11_PARSE(app, argc, argv);
   try {
     int fw = 0, fh = 0;
@@ -200,13 +226,20 @@ int main(int argc, char** argv) {
       return 0;
     }
     if (sweep) {
+      std::vector<std::pair<std::string, std::vector<SupportPoint>>> sets;
       for (int n : {2000, 5000, 10000, 20000, 50000})
-        bench_set(fmt::format("kitti{}k", n / 1000), kitti_like(n, fw, fh, seed), repeat, fw, fh, disparities);
-      for (double k : {1.0, 0.7})
-        bench_set(fmt::format("lattice5_keep{:.0f}", k * 100), lattice(fw, fh, 5, k, seed), repeat, fw, fh,
-                  disparities);
+        sets.emplace_back(fmt::format("kitti{}k", n / 1000), kitti_like(n, fw, fh, seed));
+      for (double k : {1.0, 0.7}) sets.emplace_back(fmt::format("lattice5_keep{:.0f}", k * 100), lattice(fw, fh, 5, k, seed));
+      for (const auto& [name, pts] : sets) {
+        bench_set(name, pts, repeat, fw, fh, disparities);
+        if (opencv) bench_opencv(name, pts, repeat);
+      }
     }
-    for (const auto& f : files) bench_set(f, read_points(f), repeat, fw, fh, disparities);
+    for (const auto& f : files) {
+      const auto pts = read_points(f);
+      bench_set(f, pts, repeat, fw, fh, disparities);
+      if (opencv) bench_opencv(f, pts, repeat);
+    }
     if (!sweep && files.empty()) fmt::print("nothing to do: give FILEs, --sweep or --generate (see --help)\n");
   } catch (const std::exception& e) {
     fmt::print(stderr, "elas-bench-delaunay: {}\n", e.what());
