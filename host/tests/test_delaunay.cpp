@@ -5,6 +5,7 @@
 #include <catch2/catch.hpp>
 
 #include <algorithm>
+#include <cmath>
 #include <map>
 #include <random>
 #include <set>
@@ -352,4 +353,29 @@ TEST_CASE("the triangles depend on the point set only, not on the input order", 
   auto shuffled = pts;
   std::shuffle(shuffled.begin(), shuffled.end(), std::mt19937(5));
   CHECK(as_coords(pts, delaunay_triangulate(pts)) == as_coords(shuffled, delaunay_triangulate(shuffled)));
+}
+
+TEST_CASE("many hull corners and a high-degree vertex: cocircular-ish rings", "[delaunay]") {
+  // Integer points near a circle of radius 3000 (hundreds of hull corners:
+  // the initial Lawson pass starts with hundreds of edges on its stack), an
+  // inner ring and its centre (a vertex of high degree: rounding to
+  // integers leaves only part of the inner ring as its neighbours).
+  std::vector<SupportPoint> pts;
+  const auto ring = [&](int r, int count) {
+    for (int i = 0; i < count; ++i) {
+      const double a = 2 * 3.14159265358979 * i / count;
+      pts.push_back({4000 + static_cast<int>(std::lround(r * std::cos(a))), 4000 + static_cast<int>(std::lround(r * std::sin(a))), 0});
+    }
+  };
+  ring(3000, 900);
+  ring(40, 300);
+  pts.push_back({4000, 4000, 0});
+  DelaunayStats st;
+  const auto tris = delaunay_triangulate(pts, &st);
+  CHECK(st.hull_vertices > 300);
+  check_delaunay(pts, tris, false);
+  int centre_degree = 0;
+  for (const Triangle& t : tris)
+    for (int v : t) centre_degree += v == static_cast<int>(pts.size()) - 1;
+  CHECK(centre_degree >= 32);
 }
