@@ -2,15 +2,17 @@
 //
 // 1. Points are keyed (y, x, index) and sorted (an O(n) check on raster
 //    input); equal (x, y) are adjacent then and all but the first dropped.
-// 2. The strictly convex hull (monotone chain on the sorted order) is
+// 2. The strictly convex hull (monotone chain over the row extremes) is
 //    triangulated as a fan and made Delaunay by Lawson flips.
-// 3. Every other point is inside that hull or on its boundary: it is located
-//    by a visibility walk from a triangle created recently near the same x,
-//    inserted (1 -> 3 split, or 2 -> 4 / 1 -> 2 on an edge) and the
-//    triangulation restored by Lawson flips.
-// Inserting the hull first is what keeps raster order cheap: a new row's
-// first point never lies outside the current triangulation, so it is never
-// joined to a whole collinear previous row (docs/delaunay.md).
+// 3. Every other point is inside that hull or on its boundary. The points
+//    are inserted in deterministic biased-randomized rounds swept down the
+//    frame together (coarse rounds leading), each located by a visibility
+//    walk from a triangle of a recently inserted vertex nearby, split in
+//    (1 -> 3, or 2 -> 4 / 1 -> 2 on an edge) and the triangulation restored
+//    by Lawson flips.
+// Hull first: no point is ever inserted outside the triangulation. Rounds:
+// no point is inserted next to the long thin fans that plain raster order
+// leaves below the current row (6-15 flips per point instead of 1.5-3).
 #include "elas/delaunay.hpp"
 
 #include <algorithm>
@@ -58,9 +60,9 @@ void ensure(std::vector<T>& v, std::size_t n) {
 }
 
 // Half-edge k (0..2) of triangle t has id e = 4 t + k and runs from vertex
-// k to vertex k + 1 (mod 3). A triangle is 8 ints, its three vertices then
-// the three twin half-edges (-1: hull edge), so one 32-byte block holds
-// everything a walk step or a flip reads.
+// k to vertex k + 1 (mod 3). A triangle is 8 ints, its three vertices, a
+// spare, the three twin half-edges (-1: hull edge), a spare: one 32-byte
+// block per triangle.
 inline int next_edge(int e) { return (e & 3) == 2 ? e - 2 : e + 1; }
 inline int prev_edge(int e) { return (e & 3) == 0 ? e + 2 : e - 1; }
 inline int tri_of(int e) { return e >> 2; }
