@@ -379,3 +379,18 @@ TEST_CASE("many hull corners and a high-degree vertex: cocircular-ish rings", "[
     for (int v : t) centre_degree += v == static_cast<int>(pts.size()) - 1;
   CHECK(centre_degree >= 32);
 }
+
+TEST_CASE("the output-vector overload replaces the vector's contents", "[delaunay]") {
+  const auto big = random_points(800, 200, 100, 21, true);
+  const auto small = random_points(40, 30, 30, 22, true);
+  std::vector<Triangle> out;
+  delaunay_triangulate(big, out);
+  CHECK(out == delaunay_triangulate(big));
+  delaunay_triangulate(small, out);  // shrinks: no stale triangles of the first call
+  CHECK(out == delaunay_triangulate(small));
+  check_delaunay(small, out, true);
+  DelaunayStats st;
+  delaunay_triangulate({{1, 1, 0}, {2, 2, 0}, {3, 3, 0}}, out, &st);
+  CHECK(out.empty());
+  CHECK(st.degenerate);
+}
