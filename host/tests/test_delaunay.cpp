@@ -170,7 +170,9 @@ TEST_CASE("exact predicates: hand-computed values and the int64 bound", "[delaun
   CHECK(incircle(a, c, b, {1, 1, 0}) == -8);  // orientation flips the sign
 
   // At the bound: compare with 128-bit arithmetic on extreme and random
-  // points (an overflow in int64 would show up here).
+  // points (an overflow in int64 would show up here). 32-bit ARM has no
+  // __int128; the bound is the same on every target, so x86-64 checks it.
+#ifdef __SIZEOF_INT128__
   const int M = kDelaunayMaxCoord;
   const auto ref = [](const SupportPoint& p, const SupportPoint& q, const SupportPoint& r, const SupportPoint& s) {
     const __int128 adx = p.x - s.x, ady = p.y - s.y, bdx = q.x - s.x, bdy = q.y - s.y, cdx = r.x - s.x,
@@ -191,6 +193,7 @@ TEST_CASE("exact predicates: hand-computed values and the int64 bound", "[delaun
     for (auto& v : q) v = {u(rng) ? M - full(rng) % 8 : full(rng) % 8, u(rng) ? M - full(rng) % 8 : full(rng), 0};
     REQUIRE(static_cast<__int128>(incircle(q[0], q[1], q[2], q[3])) == ref(q[0], q[1], q[2], q[3]));
   }
+#endif
 }
 
 TEST_CASE("fewer than 3 points or all collinear: empty, flagged degenerate", "[delaunay]") {
