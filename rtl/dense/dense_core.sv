@@ -145,7 +145,7 @@ module dense_core #(
       pen_out_q      <= pen_out_i;
       lr_en_q        <= lr_en_i;
       lr_thresh_q    <= lr_thresh_i;
-      prior_delay_q  <= PriorAddr'(32'(Rd) * 32'(width_i) + 32'(Rd + Sh - 2));
+      prior_delay_q  <= PriorAddr'(32'(Rd) * 32'(width_i) + 32'(Rd + Sh - 3));
       col_iend_q     <= DimWidth'(width_i - 16'(Rd + 1));
       row_iend_q     <= PosWidth'(height_i - 16'(Rd + 1));
       row_pre_last_q <= PosWidth'(height_i - 16'd2);
@@ -325,11 +325,14 @@ module dense_core #(
     .err_short_o(err_short_grid_o), .err_long_o(err_long_grid_o)
   );
 
-  // ---- prior: delayed to stage Sh-1 --------------------------------------------
-  logic [8:0] prior_r;   // {present, mu}
+  // ---- prior: delayed to stage Sh-2 in block RAM, registered into Sh-1 --------
+  logic [8:0] prior_ram, prior_r;   // {present, mu}
   dense_delay_ram #(.Width(9), .Depth(PriorDepth)) u_prior_delay (
-    .clk_i, .en_i(adv), .delay_i(prior_delay_q), .data_i({pix[24], pix[23:16]}), .data_o(prior_r)
+    .clk_i, .en_i(adv), .delay_i(prior_delay_q), .data_i({pix[24], pix[23:16]}), .data_o(prior_ram)
   );
+  always_ff @(posedge clk_i) begin
+    if (adv) prior_r <= prior_ram;
+  end
 
   // ---- census of L and R -------------------------------------------------------
   logic [DenseWindow*16-1:0] col_lr;
