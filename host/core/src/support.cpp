@@ -65,8 +65,11 @@ SparseMap consistency_filter(const SparseMap& s, int q, int incon_thresh, int mi
         int n = 0;
         for (int yy = std::max(0, y - q); yy <= std::min(s.height - 1, y + q); ++yy) {
           const std::int16_t* row = s.row(yy);
+          // Branch-free: |s' - v| <= t  <=>  (unsigned)(s' - v + t) <= 2t; an
+          // absent neighbour (kNone) is excluded explicitly.
           for (int xx = std::max(0, x - q); xx <= std::min(s.width - 1, x + q); ++xx)
-            if (row[xx] != kNone && std::abs(row[xx] - v) <= incon_thresh) ++n;
+            n += (row[xx] != kNone) &
+                 (static_cast<unsigned>(row[xx] - v + incon_thresh) <= static_cast<unsigned>(2 * incon_thresh));
         }
         if (n >= min_support) c.at(x, y) = static_cast<std::int16_t>(v);
       }
