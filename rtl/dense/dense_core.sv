@@ -452,7 +452,7 @@ module dense_core #(
   // ---- frame state and counters -------------------------------------------------
   logic frame_end;
   assign frame_end = busy_q && !run_q && m_axis_disp_tvalid && m_axis_disp_tready && m_axis_disp_tlast;
-  assign busy_o    = busy_q;
+  assign busy_o    = busy_q || start_q;   // also while a START is being checked
   assign done_o    = frame_end;
 
   always_ff @(posedge clk_i) begin

@@ -92,7 +92,10 @@ module elas_dense #(
   logic [31:0] cycles, in_stalls, out_stalls, frames, points;
   logic [6:1]  status_set;
 
-  assign start      = wr && wr_addr == 8'(elas_regmap_pkg::REG_CTRL) && wr_data[0];
+  // START while busy is queued (one deep) and taken when the frame ends.
+  logic start_req, start_pending_q;
+  assign start_req  = wr && wr_addr == 8'(elas_regmap_pkg::REG_CTRL) && wr_data[0];
+  assign start      = !busy && (start_req || start_pending_q);
   assign status_set = {err_long_grid, err_short_grid, err_long, err_short, err_config, done};
 
   always_ff @(posedge clk_i) begin
@@ -108,7 +111,10 @@ module elas_dense #(
       for (int i = 0; i < 8; i++) pen_q[8*i +: 8] <= reward(0) - reward(i);
       status_q    <= '0;
       irq_en_q    <= '0;
+      start_pending_q <= 1'b0;
     end else begin
+      if (start) start_pending_q <= 1'b0;
+      else if (start_req) start_pending_q <= 1'b1;
       if (wr) begin
         case (wr_addr)
           8'(elas_regmap_pkg::REG_WIDTH):        width_q     <= wr_data[15:0];
@@ -142,6 +148,7 @@ module elas_dense #(
       8'(elas_regmap_pkg::REG_WINDOW):       rd_data = DenseWindow;
       8'(elas_regmap_pkg::REG_PARAM_A):      rd_data = MaxGridCols;
       8'(elas_regmap_pkg::REG_PARAM_B):      rd_data = MaxPlaneRadius;
+      8'(elas_regmap_pkg::REG_CTRL):         rd_data = 32'(start_pending_q);
       8'(elas_regmap_pkg::REG_STATUS):       rd_data = 32'({status_q, busy});
       8'(elas_regmap_pkg::REG_IRQ_EN):       rd_data = 32'(irq_en_q);
       8'(elas_regmap_pkg::REG_WIDTH):        rd_data = 32'(width_q);

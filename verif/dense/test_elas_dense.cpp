@@ -140,6 +140,29 @@ TEST_CASE("elas_dense D=64: random frames back to back, bit-exact", "[dense]") {
   }
 }
 
+TEST_CASE("elas_dense D=64: START while busy is queued and takes the new registers", "[dense]") {
+  DenseBench<Velas_dense64> tb(11);
+  FrameGen gen(110, 64);
+  const DenseFrame a = gen.random_frame(60, 20, kMaxGridCols64);
+  const DenseFrame b = gen.random_frame(33, 14, kMaxGridCols64);
+  for (const DenseFrame* f : {&a, &b}) {
+    for (const auto& x : DenseBench<Velas_dense64>::beats_of(f->fb.words)) tb.pix().push(x.data, x.last);
+    for (const auto& x : DenseBench<Velas_dense64>::beats_of(f->grid.beats())) tb.grid().push(x.data, x.last);
+  }
+  tb.configure(a.width, a.height, a.params);
+  tb.write(r::REG_CTRL, r::CTRL_START);
+  CHECK((tb.read(r::REG_STATUS) & r::STATUS_BUSY) != 0);
+  tb.configure(b.width, b.height, b.params);  // sampled when b starts
+  tb.write(r::REG_CTRL, r::CTRL_START);
+  CHECK(tb.read(r::REG_CTRL) == 1);            // queued
+  tb.sim().run_until([&] { return tb.out().frames() == 2; }, 100000, "two frames");
+  CHECK(tb.out().take_frame() == reference_disp(a));
+  CHECK(tb.out().take_frame() == reference_disp(b));
+  CHECK(tb.read(r::REG_CTRL) == 0);
+  CHECK(tb.read(r::REG_FRAMES) == 2);
+  CHECK(tb.read(r::REG_STATUS) == r::STATUS_DONE);
+}
+
 TEST_CASE("elas_dense D=64: throughput and cycle bound without stalls", "[dense]") {
   DenseBench<Velas_dense64> tb(3);
   FrameGen gen(30, 64);
