@@ -4,13 +4,18 @@
 // power-of-two Depth).
 //
 // Parameters: DataWidth — bits per pixel; Rows — rows kept (>= 1);
-//             Depth — words, power of two >= the largest row width.
+//             Depth — words, power of two >= the largest row width;
+//             LateData — 0: the pixel written back is data_i of the cycle
+//               that presented addr_i; 1: it is data_i of the NEXT enabled
+//               cycle, so a recurrence can compute the pixel from col_o
+//               (e.g. a filter whose output depends on the rows above).
 // Ports:      en_i   — advance (one pixel per enabled cycle);
 //             addr_i — column x of the pixel presented (data_i);
 //             col_o  — registered, valid the enabled cycle after the pixel:
 //                      (Rows+1) pixels of column x, element k at
 //                      [k*DataWidth +: DataWidth] is row y-Rows+k, so element
-//                      0 is the oldest row and element Rows is data_i itself.
+//                      0 is the oldest row and element Rows is data_i itself
+//                      (LateData = 0 only).
 // Latency:    1 enabled cycle. Rows older than the frame's first row hold
 //             stale data: the consumer masks them by row number.
 // No reset (pure datapath).
@@ -18,6 +23,7 @@ module line_buffer #(
   parameter int unsigned DataWidth = 8,
   parameter int unsigned Rows      = 8,
   parameter int unsigned Depth     = 2048,
+  parameter bit          LateData  = 1'b0,
   parameter int unsigned AddrWidth = $clog2(Depth)
 ) (
   input  logic                            clk_i,
@@ -36,10 +42,12 @@ module line_buffer #(
 
   // Drop the oldest row, append the newest: the word read back for the next
   // row is again rows y+1-Rows .. y.
+  logic [DataWidth-1:0] wr_pix;
+  assign wr_pix = LateData ? data_i : data_q;
   if (Rows > 1) begin : g_shift
-    assign wr_word = {data_q, rd_q[WordWidth-1:DataWidth]};
+    assign wr_word = {wr_pix, rd_q[WordWidth-1:DataWidth]};
   end else begin : g_one
-    assign wr_word = data_q;
+    assign wr_word = wr_pix;
   end
 
   always_ff @(posedge clk_i) begin

@@ -107,6 +107,12 @@ class AxisSink : public Agent {
     return f;
   }
   const std::vector<std::string>& violations() const { return violations_; }
+  // Forgets everything received (e.g. a partial frame cut by a reset).
+  void clear() {
+    beats_.clear();
+    frames_ = taken_ = 0;
+    waiting_ = false;
+  }
 
   void sample() override {
     const bool valid = tvalid_ != 0;

@@ -1,0 +1,148 @@
+// support_matcher: F2 (SPEC §4) at one pixel per enabled cycle. Takes the
+// census descriptors of the left and right pixel at the same centre
+// position, keeps the last NumDisp right descriptors in a shift register,
+// computes all Hamming costs (pipelined popcount per lane), the first
+// minimum with its smallest index (min_tree), the minimum outside
+// d1 +- M2_EXCL (second_min) and the ratio / shift-sum test.
+//
+// Parameters: NumDisp (D lanes), Bits (descriptor bits), Rs (census radius),
+//             InfoWidth (side band: position etc., carried with the pixel).
+// Ports:      en_i — advance (all stages move together);
+//             desc_l_i / desc_r_i — descriptors of centre x (raster order,
+//               one position per enabled cycle, also outside the image);
+//             row_first_i — x <= Rs (resets the candidate count);
+//             grow_i — x - Rs < DISP_NUM (one more candidate than at x - 1);
+//             ok_i — pixel is interior and has at least MIN_CANDIDATES
+//               candidates; info_i — side band;
+//             excl_i, ratio_i — registers (stable during a frame).
+//             s_valid_o / s_d_o — support disparity of that pixel, with
+//             info_o, Latency enabled cycles after the inputs.
+// Latency:    1 (shift register) + 3 (popcount) + 4 (min_tree, 2 levels per
+//             stage) + 6 (second_min) + 2 (test) = 16 enabled cycles.
+// No reset: the side band's valid bits are flushed by the caller.
+module support_matcher #(
+  parameter int unsigned NumDisp   = 128,
+  parameter int unsigned Bits      = 80,
+  parameter int unsigned InfoWidth = 8,
+  parameter int unsigned CostWidth = $clog2(Bits + 1),
+  parameter int unsigned Lanes     = 1 << $clog2(NumDisp),
+  parameter int unsigned IdxWidth  = $clog2(Lanes)
+) (
+  input  logic                 clk_i,
+  input  logic                 en_i,
+  input  logic [Bits-1:0]      desc_l_i,
+  input  logic [Bits-1:0]      desc_r_i,
+  input  logic                 row_first_i,
+  input  logic                 grow_i,
+  input  logic                 ok_i,
+  input  logic [InfoWidth-1:0] info_i,
+  input  logic [1:0]           excl_i,
+  input  logic [7:0]           ratio_i,
+  output logic                 s_valid_o,
+  output logic [7:0]           s_d_o,
+  output logic [InfoWidth-1:0] info_o
+);
+  localparam int unsigned Block = 8;
+  localparam int unsigned NB    = Lanes / Block;
+  localparam int unsigned CW    = CostWidth;
+  localparam int unsigned I1    = InfoWidth + 1;          // info + ok
+  localparam int unsigned U0    = I1 + Lanes;             // + candidate mask
+  localparam int unsigned U1    = U0 + Lanes * CW;        // + costs
+  localparam int unsigned U2    = I1 + 1 + CW + IdxWidth; // info, ok, valid1, m1, d1
+
+  // ---- stage 1: right descriptors of x - d, left descriptor, candidates
+  logic [NumDisp*Bits-1:0] sr_q;  // lane d at [d*Bits +: Bits]: x - d
+  logic [Bits-1:0]      cl_q;
+  logic [Lanes-1:0]     cand_q;
+  logic [I1-1:0]        info1_q;
+
+  always_ff @(posedge clk_i) begin
+    if (en_i) begin
+      sr_q    <= {sr_q[(NumDisp-1)*Bits-1:0], desc_r_i};  // NumDisp >= 16
+      cl_q    <= desc_l_i;
+      // lane d is a candidate iff d <= min(DISP_NUM - 1, x - Rs)
+      if (row_first_i)  cand_q <= Lanes'(1);
+      else if (grow_i)  cand_q <= {cand_q[Lanes-2:0], 1'b1};
+      info1_q <= {ok_i, info_i};
+    end
+  end
+
+  // ---- stage 2..4: costs
+  logic [Lanes*CW-1:0] cost;
+  logic [U0-1:0]       t_pc;
+  for (genvar d = 0; d < Lanes; d++) begin : g_lane
+    if (d < NumDisp) begin : g_pc
+      if (d == 0) begin : g_tag
+        popcount #(.Width(Bits), .AddLevels(2), .UserWidth(U0)) u_pc0 (
+          .clk_i, .en_i, .bits_i(cl_q ^ sr_q[d*Bits +: Bits]), .user_i({cand_q, info1_q}),
+          .count_o(cost[d*CW +: CW]), .user_o(t_pc));
+      end else begin : g_notag
+        logic tag_unused;
+        popcount #(.Width(Bits), .AddLevels(2), .UserWidth(1)) u_pc (
+          .clk_i, .en_i, .bits_i(cl_q ^ sr_q[d*Bits +: Bits]), .user_i(1'b0),
+          .count_o(cost[d*CW +: CW]), .user_o(tag_unused));
+      end
+    end else begin : g_pad
+      assign cost[d*CW +: CW] = '0;
+    end
+  end
+
+  // ---- stage 5..8: first minimum, block minima for m2
+  logic [Lanes-1:0]  valid_l;
+  logic [U1-1:0]     t_t1;
+  logic              v1;
+  logic [CW-1:0]     m1;
+  logic [IdxWidth-1:0] d1;
+  logic [NB-1:0]     blk_v;
+  logic [NB*CW-1:0]  blk_m;
+  assign valid_l = t_pc[I1 +: Lanes];
+
+  min_tree #(.Lanes(Lanes), .ValWidth(CW), .UserWidth(U1), .LevelsPerStage(2),
+             .TapLevel($clog2(Block))) u_tree (
+    .clk_i, .en_i, .valid_i(valid_l), .val_i(cost), .user_i({cost, t_pc}),
+    .valid_o(v1), .min_o(m1), .idx_o(d1), .user_o(t_t1),
+    .tap_valid_o(blk_v), .tap_min_o(blk_m));
+
+  // ---- stage 9..14: second minimum outside d1 +- excl
+  logic          v2;
+  logic [CW-1:0] m2;
+  logic [U2-1:0] t_m2;
+  second_min #(.Lanes(Lanes), .ValWidth(CW), .Block(Block), .ExclMax(2), .UserWidth(U2),
+               .LevelsPerStage(1)) u_m2 (
+    .clk_i, .en_i,
+    .valid_i(t_t1[I1 +: Lanes]), .val_i(t_t1[U0 +: Lanes*CW]),
+    .d1_i(d1), .excl_i(excl_i), .blk_valid_i(blk_v), .blk_min_i(blk_m),
+    .user_i({d1, m1, v1, t_t1[I1-1:0]}),
+    .valid_o(v2), .min_o(m2), .user_o(t_m2));
+
+  // ---- stage 15: products; stage 16: the test
+  logic [CW+7:0]     prod_q, lhs_q;
+  logic [CW-1:0]     sum_q, m1_q;
+  logic              zero_ratio_q, pre_ok_q;
+  logic [IdxWidth-1:0] d1_q;
+  logic [InfoWidth-1:0] info15_q;
+  logic              s_valid_q;
+  logic [7:0]        s_d_q;
+  logic [InfoWidth-1:0] info16_q;
+
+  always_ff @(posedge clk_i) begin
+    if (en_i) begin
+      prod_q       <= (CW+8)'(ratio_i) * (CW+8)'(m2);
+      lhs_q        <= {t_m2[I1+1 +: CW], 8'b0};
+      sum_q        <= (m2 >> 1) + (m2 >> 2) + (m2 >> 3) + (m2 >> 5);
+      m1_q         <= t_m2[I1+1 +: CW];
+      zero_ratio_q <= ratio_i == 8'd0;
+      pre_ok_q     <= t_m2[I1-1] && t_m2[I1] && v2;   // ok, valid1, valid2
+      d1_q         <= t_m2[I1+1+CW +: IdxWidth];
+      info15_q     <= t_m2[InfoWidth-1:0];
+
+      s_valid_q    <= pre_ok_q && (zero_ratio_q ? (m1_q < sum_q) : (lhs_q < prod_q));
+      s_d_q        <= 8'(d1_q);
+      info16_q     <= info15_q;
+    end
+  end
+
+  assign s_valid_o = s_valid_q;
+  assign s_d_o     = s_d_q;
+  assign info_o    = info16_q;
+endmodule

@@ -1,0 +1,68 @@
+#!/usr/bin/env bash
+# `make synth-estimate`: Yosys 0.23 `synth_xilinx -family xc7 -flatten` of each
+# accelerator top at its synthesis defaults; prints the counts and writes
+# <outdir>/<top>.json with {"lut", "ff", "ramb18", "ramb36", "dsp", "lut_pct",
+# "ff_pct", "bram_pct", "depth"} against the XC7Z045 (218,600 LUT, 437,200
+# FF, 545 RAMB36, 900 DSP). depth = LUT/CARRY4/MUXF levels of the longest
+# register-to-register path (TOOLCHAIN.md: ltp after deleting flops, RAMs,
+# DSPs). bram_pct counts a RAMB18 as half a RAMB36.
+# Usage: scripts/synth-estimate.sh [outdir] [top...]   (default: all tops)
+set -euo pipefail
+root=$(cd "$(dirname "$0")/.." && pwd)
+out=${1:-$root/build/synth}
+shift || true
+mkdir -p "$out"
+
+# top  rtl directory (besides rtl/common)  [chparam overrides]
+TOPS=(
+  "elas_support support"
+  "elas_dense dense"
+)
+
+want=("$@")
+selected() {
+  [[ ${#want[@]} -eq 0 ]] && return 0
+  local t
+  for t in "${want[@]}"; do [[ "$t" == "$1" ]] && return 0; done
+  return 1
+}
+
+for entry in "${TOPS[@]}"; do
+  read -r top dir params <<<"$entry"
+  selected "$top" || continue
+  [[ -f "$root/rtl/$dir/$top.sv" ]] || { echo "synth-estimate: $top: rtl/$dir/$top.sv missing, skipped"; continue; }
+  srcs=$(ls "$root"/rtl/common/*_pkg.sv "$root"/rtl/*/*_pkg.sv 2>/dev/null | sort -u
+         ls "$root"/rtl/common/*.sv "$root"/rtl/"$dir"/*.sv | grep -v '_pkg\.sv$')
+  log="$out/$top.log"
+  echo "synth-estimate: $top (log: $log) ..."
+  start=$(date +%s)
+  yosys -q -l "$log" -p "
+    read_verilog -sv -D SYNTHESIS $(echo $srcs);
+    ${params:+chparam $params $top;}
+    synth_xilinx -family xc7 -top $top -flatten -noiopad -noclkbuf;
+    tee -o $out/$top.stat stat -tech xilinx;
+    delete t:FD* t:RAMB* t:SRL* t:RAM* t:DSP48E1;
+    tee -o $out/$top.ltp ltp -noff" >/dev/null
+  secs=$(( $(date +%s) - start ))
+  python3 - "$out" "$top" "$secs" <<'PY'
+import json, re, sys
+out, top, secs = sys.argv[1], sys.argv[2], int(sys.argv[3])
+stat = open(f"{out}/{top}.stat").read()
+cells = {m.group(1): int(m.group(2)) for m in re.finditer(r"^\s+(\S+)\s+(\d+)\s*$", stat, re.M)}
+lut = sum(v for k, v in cells.items() if re.fullmatch(r"LUT[1-6]", k))
+ff = sum(v for k, v in cells.items() if re.fullmatch(r"FD[A-Z]*", k))
+ramb18 = sum(v for k, v in cells.items() if k.startswith("RAMB18"))
+ramb36 = sum(v for k, v in cells.items() if k.startswith("RAMB36"))
+dsp = sum(v for k, v in cells.items() if k.startswith("DSP48"))
+lutram = sum(v for k, v in cells.items() if k.startswith("RAM") and not k.startswith("RAMB"))
+srl = sum(v for k, v in cells.items() if k.startswith("SRL"))
+m = re.findall(r"length=(\d+)", open(f"{out}/{top}.ltp").read())
+depth = int(m[-1]) if m else -1
+res = {"top": top, "lut": lut, "ff": ff, "ramb18": ramb18, "ramb36": ramb36, "dsp": dsp,
+       "lut_pct": round(100.0 * lut / 218600, 2), "ff_pct": round(100.0 * ff / 437200, 2),
+       "bram_pct": round(100.0 * (ramb36 + ramb18 / 2) / 545, 2), "depth": depth,
+       "lutram": lutram, "srl": srl, "yosys_seconds": secs}
+json.dump(res, open(f"{out}/{top}.json", "w"), indent=2)
+print(json.dumps(res))
+PY
+done

@@ -1,0 +1,105 @@
+// Testbench harness for a verilated elas_support model M: pixel source,
+// record sink, AXI-Lite master, and the reference model's expected stream.
+#pragma once
+
+#include <cstdint>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "axil.hpp"
+#include "axis.hpp"
+#include "elas/frame.hpp"
+#include "elas/params.hpp"
+#include "elas/records.hpp"
+#include "elas/regmap_generated.hpp"
+#include "elas/support.hpp"
+#include "sim.hpp"
+
+namespace elas::verif {
+
+// F1..F4 of the reference model: the m_axis_sup words of one frame.
+inline std::vector<std::uint32_t> expected_records(const FrameBuffer& fb, const SupportParams& p,
+                                                   const SynthParams& s) {
+  return pack_records(points_of(run_support(fb, p, s).kept));
+}
+
+template <class M>
+class SupportBench {
+ public:
+  SupportBench(std::uint64_t seed = 1, double valid_prob = 1.0, double ready_prob = 1.0)
+      : m_(std::make_unique<M>()),
+        sim_(*m_),
+        src_(m_->s_axis_pix_tvalid, m_->s_axis_pix_tready, m_->s_axis_pix_tdata, &m_->s_axis_pix_tlast, seed,
+             valid_prob),
+        snk_(m_->m_axis_sup_tvalid, m_->m_axis_sup_tready, m_->m_axis_sup_tdata, &m_->m_axis_sup_tlast,
+             seed * 7 + 1, ready_prob),
+        axil_(ELAS_AXIL_PORTS(*m_), [this] { sim_.step(); }) {
+    sim_.add(src_);
+    sim_.add(snk_);
+    sim_.add(axil_);
+    reset();
+  }
+
+  // Reset; the core is BUSY while it purges its pipeline, then idle.
+  void reset() {
+    sim_.reset();
+    wait_idle();
+  }
+
+  M& model() { return *m_; }
+  Sim<M>& sim() { return sim_; }
+  AxisSource<std::uint32_t>& src() { return src_; }
+  AxisSink<std::uint32_t>& snk() { return snk_; }
+  std::uint32_t read(std::uint32_t a) { return axil_.read(a); }
+  void write(std::uint32_t a, std::uint32_t v) { axil_.write(a, v); }
+
+  void configure(int width, int height, const SupportParams& p) {
+    namespace r = elas::regmap;
+    write(r::REG_WIDTH, static_cast<std::uint32_t>(width));
+    write(r::REG_HEIGHT, static_cast<std::uint32_t>(height));
+    write(r::REG_DISP_NUM, static_cast<std::uint32_t>(p.disp_num));
+    write(r::REG_MIN_CANDIDATES, static_cast<std::uint32_t>(p.min_candidates));
+    write(r::REG_M2_EXCL, static_cast<std::uint32_t>(p.m2_excl));
+    write(r::REG_RATIO, static_cast<std::uint32_t>(p.ratio));
+    write(r::REG_INCON_THRESH, static_cast<std::uint32_t>(p.incon_thresh));
+    write(r::REG_MIN_SUPPORT, static_cast<std::uint32_t>(p.min_support));
+    write(r::REG_REDUN_DIST, static_cast<std::uint32_t>(p.redun_dist));
+    write(r::REG_REDUN_THRESH, static_cast<std::uint32_t>(p.redun_thresh));
+  }
+  void start() { write(elas::regmap::REG_CTRL, elas::regmap::CTRL_START); }
+  std::uint32_t status() { return read(elas::regmap::REG_STATUS); }
+  void clear_status() { write(elas::regmap::REG_STATUS, elas::regmap::STATUS_W1C_MASK); }
+
+  // Waits for the next complete output frame (TLAST); throws on timeout.
+  std::vector<std::uint32_t> wait_frame(std::uint64_t max_cycles) {
+    sim_.run_until([this] { return snk_.has_frame(); }, max_cycles, "support output frame");
+    return snk_.take_frame();
+  }
+  // Waits until BUSY is low (polling over AXI-Lite).
+  void wait_idle(std::uint64_t max_polls = 100000) {
+    for (std::uint64_t i = 0; i < max_polls; ++i)
+      if (!(status() & elas::regmap::STATUS_BUSY)) return;
+    throw std::runtime_error("elas_support stays busy");
+  }
+  // Configure, start, stream one frame buffer, return the output frame.
+  std::vector<std::uint32_t> run(const FrameBuffer& fb, const SupportParams& p) {
+    configure(fb.width, fb.height, p);
+    start();
+    src_.push_frame(fb.words);
+    return wait_frame(budget(fb.width, fb.height) * 40 + 10000);
+  }
+  // SPEC §10 bound for one frame without back-pressure (Ws = 9, q = 4).
+  static std::uint64_t budget(int w, int h, int rs = 4, int q = 4) {
+    return static_cast<std::uint64_t>(w) * h + static_cast<std::uint64_t>(rs + q + 2) * w + 64;
+  }
+
+ private:
+  std::unique_ptr<M> m_;
+  Sim<M> sim_;
+  AxisSource<std::uint32_t> src_;
+  AxisSink<std::uint32_t> snk_;
+  AxilMaster<std::uint8_t> axil_;
+};
+
+}  // namespace elas::verif

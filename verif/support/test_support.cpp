@@ -1,0 +1,360 @@
+// elas_support (verilated) against the reference model's F1..F4, beat by
+// beat: random and synthetic frames of many sizes, run-time parameters,
+// TVALID gaps and TREADY back-pressure, back-to-back frames, bad frames,
+// reset in the middle of a frame, registers, counters and the interrupt.
+#include <catch2/catch.hpp>
+
+#include <algorithm>
+#include <cstdint>
+#include <random>
+#include <string>
+#include <vector>
+
+#include "Vsupport128.h"
+#include "Vsupport64.h"
+#include "elas/synth_scene.hpp"
+#include "support_tb.hpp"
+
+using namespace elas::verif;
+namespace r = elas::regmap;
+
+namespace {
+
+// D = 64 model: MaxWidth 128, MaxHeight 128. D = 128 model: the defaults.
+elas::SynthParams synth_of(int d, int max_w, int max_h) {
+  elas::SynthParams s;
+  s.num_disp = d;
+  s.max_width = max_w;
+  s.max_height = max_h;
+  return s;
+}
+const elas::SynthParams kSynth64 = synth_of(64, 128, 128);
+const elas::SynthParams kSynth128 = synth_of(128, 2048, 2047);
+
+elas::SupportParams params_for(int d) {
+  elas::SupportParams p;
+  p.disp_num = d;
+  return p;
+}
+
+// Random texture (with flat patches); the right image holds the left one
+// shifted by a disparity that changes by region, plus noise, so that there
+// are many matches and some ambiguous pixels.
+elas::FrameBuffer textured_frame(int w, int h, std::uint32_t seed, int dmax) {
+  std::mt19937 rng(seed);
+  elas::ImageU8 left(w, h), right(w, h);
+  for (auto& p : left.px) p = static_cast<std::uint8_t>(rng() % 4 == 0 ? rng() % 8 : rng() % 256);
+  for (auto& p : right.px) p = static_cast<std::uint8_t>(rng() % 256);
+  for (int y = 0; y < h; ++y)
+    for (int x = 0; x < w; ++x) {
+      const int d = ((x / 11 + y / 7) % 4) * (dmax / 4) + static_cast<int>(seed % 3);
+      if (x - d >= 0) right.at(x - d, y) = rng() % 16 == 0 ? static_cast<std::uint8_t>(rng() % 256) : left.at(x, y);
+    }
+  return elas::make_frame_buffer(left, right);
+}
+
+// make_synth_scene needs 32x32 at least: smaller frames are crops.
+elas::FrameBuffer synth_frame(int w, int h, std::uint32_t seed) {
+  const elas::SynthScene sc = elas::make_synth_scene(std::max(w, 32), std::max(h, 32), seed);
+  elas::ImageU8 l(w, h), rt(w, h);
+  for (int y = 0; y < h; ++y)
+    for (int x = 0; x < w; ++x) {
+      l.at(x, y) = sc.left.at(x, y);
+      rt.at(x, y) = sc.right.at(x, y);
+    }
+  return elas::make_frame_buffer(l, rt);
+}
+
+template <class M>
+void check_frame(SupportBench<M>& tb, const elas::FrameBuffer& fb, const elas::SupportParams& p,
+                 const elas::SynthParams& s) {
+  const std::vector<std::uint32_t> want = expected_records(fb, p, s);
+  const std::vector<std::uint32_t> got = tb.run(fb, p);
+  INFO("frame " << fb.width << "x" << fb.height << ", " << want.size() - 1 << " expected records");
+  REQUIRE(got.size() == want.size());
+  for (std::size_t i = 0; i < want.size(); ++i) {
+    INFO("beat " << i);
+    REQUIRE(got[i] == want[i]);
+  }
+  REQUIRE(tb.snk().violations().empty());
+}
+
+}  // namespace
+
+TEST_CASE("support D=64: registers read back over AXI-Lite", "[support][regs]") {
+  SupportBench<Vsupport64> tb;
+  REQUIRE(tb.read(r::REG_ID) == r::ID_SUPPORT);
+  REQUIRE(tb.read(r::REG_VERSION) == r::VERSION);
+  REQUIRE(tb.read(r::REG_MAX_WIDTH) == 128);
+  REQUIRE(tb.read(r::REG_MAX_HEIGHT) == 128);
+  REQUIRE(tb.read(r::REG_NUM_DISP) == 64);
+  REQUIRE(tb.read(r::REG_WINDOW) == 9);
+  REQUIRE(tb.read(r::REG_PARAM_A) == 4);
+  REQUIRE(tb.read(r::REG_PARAM_B) == 8);
+  // SPEC §11 defaults
+  REQUIRE(tb.read(r::REG_DISP_NUM) == 64);
+  REQUIRE(tb.read(r::REG_MIN_CANDIDATES) == 10);
+  REQUIRE(tb.read(r::REG_M2_EXCL) == 1);
+  REQUIRE(tb.read(r::REG_RATIO) == 205);
+  REQUIRE(tb.read(r::REG_INCON_THRESH) == 1);
+  REQUIRE(tb.read(r::REG_MIN_SUPPORT) == 20);
+  REQUIRE(tb.read(r::REG_REDUN_DIST) == 0);
+  REQUIRE(tb.read(r::REG_REDUN_THRESH) == 0);
+  REQUIRE(tb.read(r::REG_STATUS) == 0);
+  REQUIRE(tb.read(r::REG_FRAMES) == 0);
+  const std::vector<std::pair<std::uint32_t, std::uint32_t>> rw = {
+      {r::REG_WIDTH, 77},        {r::REG_HEIGHT, 33},      {r::REG_DISP_NUM, 40},      {r::REG_MIN_CANDIDATES, 7},
+      {r::REG_M2_EXCL, 2},       {r::REG_RATIO, 0},        {r::REG_INCON_THRESH, 200}, {r::REG_MIN_SUPPORT, 81},
+      {r::REG_REDUN_DIST, 5},    {r::REG_REDUN_THRESH, 9}, {r::REG_IRQ_EN, 0x7E}};
+  for (const auto& [a, v] : rw) tb.write(a, v);
+  for (const auto& [a, v] : rw) {
+    INFO("register 0x" << std::hex << a);
+    REQUIRE(tb.read(a) == v);
+  }
+  tb.write(r::REG_ID, 0);  // read-only
+  REQUIRE(tb.read(r::REG_ID) == r::ID_SUPPORT);
+}
+
+TEST_CASE("support D=64: frames of many sizes, bit-exact with F1..F4", "[support][sizes]") {
+  SupportBench<Vsupport64> tb;
+  const std::vector<std::pair<int, int>> sizes = {{9, 9},   {10, 9},  {17, 13}, {33, 21},
+                                                  {64, 16}, {127, 12}, {128, 10}};
+  std::uint32_t seed = 1;
+  for (const auto& [w, h] : sizes) {
+    const elas::FrameBuffer fb = textured_frame(w, h, seed++, 32);
+    check_frame(tb, fb, params_for(64), kSynth64);
+    REQUIRE((tb.status() & r::STATUS_DONE) != 0);
+    tb.clear_status();
+  }
+  REQUIRE(tb.read(r::REG_FRAMES) == sizes.size());
+  // WIDTH = MaxWidth with a structured scene and many points
+  const elas::FrameBuffer fb = synth_frame(128, 24, 3);
+  elas::SupportParams p = params_for(64);
+  const auto want = expected_records(fb, p, kSynth64);
+  REQUIRE(want.size() > 50);  // the test must see points
+  check_frame(tb, fb, p, kSynth64);
+  REQUIRE(tb.read(r::REG_POINTS) == want.size() - 1);
+}
+
+TEST_CASE("support D=64: run-time parameters (ratio, shift-sum, M2_EXCL, filters, DISP_NUM)", "[support][params]") {
+  SupportBench<Vsupport64> tb;
+  struct Variant {
+    const char* name;
+    void (*set)(elas::SupportParams&);
+  };
+  const Variant variants[] = {
+      {"shift-sum", [](elas::SupportParams& p) { p.ratio = 0; }},
+      {"M2_EXCL 0", [](elas::SupportParams& p) { p.m2_excl = 0; }},
+      {"M2_EXCL 2, ratio 240", [](elas::SupportParams& p) { p.m2_excl = 2; p.ratio = 240; }},
+      {"redundancy 3/1", [](elas::SupportParams& p) { p.redun_dist = 3; p.redun_thresh = 1; }},
+      {"redundancy 8/0", [](elas::SupportParams& p) { p.redun_dist = 8; p.redun_thresh = 0; }},
+      {"redundancy 8/255", [](elas::SupportParams& p) { p.redun_dist = 8; p.redun_thresh = 255; }},
+      {"DISP_NUM 16, MIN_CAND 2", [](elas::SupportParams& p) { p.disp_num = 16; p.min_candidates = 2; }},
+      {"DISP_NUM 40, MIN_CAND 40", [](elas::SupportParams& p) { p.disp_num = 40; p.min_candidates = 40; }},
+      {"MIN_CAND above DISP_NUM", [](elas::SupportParams& p) { p.disp_num = 20; p.min_candidates = 30; }},
+      {"INCON_THRESH 0, MIN_SUPPORT 5", [](elas::SupportParams& p) { p.incon_thresh = 0; p.min_support = 5; }},
+      {"INCON_THRESH 255, MIN_SUPPORT 1", [](elas::SupportParams& p) { p.incon_thresh = 255; p.min_support = 1; }},
+      {"MIN_SUPPORT 81", [](elas::SupportParams& p) { p.min_support = 81; p.incon_thresh = 3; }},
+      {"ratio 255", [](elas::SupportParams& p) { p.ratio = 255; }},
+  };
+  std::uint32_t seed = 100;
+  for (const auto& v : variants) {
+    INFO(v.name);
+    elas::SupportParams p = params_for(64);
+    v.set(p);
+    check_frame(tb, synth_frame(61, 27, seed), p, kSynth64);
+    check_frame(tb, textured_frame(45, 19, seed++, 40), p, kSynth64);
+  }
+}
+
+TEST_CASE("support D=64: TVALID gaps and TREADY back-pressure", "[support][backpressure]") {
+  const std::pair<double, double> duty[] = {{0.5, 1.0}, {1.0, 0.3}, {0.7, 0.6}, {0.2, 0.9}};
+  for (std::uint64_t seed = 1; seed <= 3; ++seed) {
+    for (const auto& [pv, pr] : duty) {
+      SupportBench<Vsupport64> tb(seed, pv, pr);
+      elas::SupportParams p = params_for(64);
+      p.redun_dist = static_cast<int>(seed) - 1;
+      check_frame(tb, synth_frame(50, 22, static_cast<std::uint32_t>(seed)), p, kSynth64);
+      if (pv < 1.0) REQUIRE(tb.read(r::REG_IN_STALLS) > 0);
+      if (pr < 1.0) REQUIRE(tb.read(r::REG_OUT_STALLS) > 0);
+    }
+  }
+}
+
+TEST_CASE("support D=64: back-to-back frames of different sizes, START queued while busy", "[support][b2b]") {
+  SupportBench<Vsupport64> tb;
+  const elas::FrameBuffer a = synth_frame(40, 20, 5), b = textured_frame(23, 31, 6, 24), c = synth_frame(128, 12, 7);
+  elas::SupportParams pa = params_for(64), pb = params_for(64), pc = params_for(64);
+  pb.ratio = 0;
+  pc.disp_num = 48;
+  const auto wa = expected_records(a, pa, kSynth64), wb = expected_records(b, pb, kSynth64),
+             wc = expected_records(c, pc, kSynth64);
+  // All pixels queued at once: the stream has no gap between frames.
+  tb.src().push_frame(a.words);
+  tb.src().push_frame(b.words);
+  tb.src().push_frame(c.words);
+  tb.configure(a.width, a.height, pa);
+  tb.start();
+  tb.configure(b.width, b.height, pb);  // latched at START: frame a is unaffected
+  tb.start();                           // queued
+  REQUIRE(tb.read(r::REG_CTRL) == 1);   // pending
+  REQUIRE(tb.wait_frame(100000) == wa);
+  tb.configure(c.width, c.height, pc);
+  tb.start();
+  REQUIRE(tb.wait_frame(100000) == wb);
+  REQUIRE(tb.wait_frame(100000) == wc);
+  REQUIRE(tb.read(r::REG_FRAMES) == 3);
+  REQUIRE((tb.status() & ~r::STATUS_DONE) == 0);
+}
+
+TEST_CASE("support D=64: bad frames set their STATUS bit, end with TLAST, next frame exact", "[support][bad]") {
+  SupportBench<Vsupport64> tb;
+  const elas::SupportParams p = params_for(64);
+  const elas::FrameBuffer good = synth_frame(37, 19, 11);
+  const auto want_good = expected_records(good, p, kSynth64);
+
+  SECTION("short frame: early TLAST, missing pixels are 0") {
+    elas::FrameBuffer fb = synth_frame(37, 19, 12);
+    const std::size_t n = fb.words.size() * 2 / 3;
+    std::vector<std::uint32_t> beats(fb.words.begin(), fb.words.begin() + static_cast<std::ptrdiff_t>(n));
+    for (std::size_t i = n; i < fb.words.size(); ++i) fb.words[i] = 0;
+    tb.configure(fb.width, fb.height, p);
+    tb.start();
+    tb.src().push_frame(beats);
+    REQUIRE(tb.wait_frame(100000) == expected_records(fb, p, kSynth64));
+    REQUIRE((tb.status() & r::STATUS_ERR_SHORT) != 0);
+    REQUIRE((tb.status() & r::STATUS_ERR_LONG) == 0);
+  }
+  SECTION("long frame: no TLAST on the last pixel, extra beats dropped up to TLAST") {
+    const elas::FrameBuffer fb = synth_frame(37, 19, 13);
+    std::vector<std::uint32_t> beats = fb.words;
+    for (int i = 0; i < 57; ++i) beats.push_back(0xDEAD0000u + static_cast<std::uint32_t>(i));
+    tb.configure(fb.width, fb.height, p);
+    tb.start();
+    tb.src().push_frame(beats);
+    REQUIRE(tb.wait_frame(100000) == expected_records(fb, p, kSynth64));
+    REQUIRE((tb.status() & r::STATUS_ERR_LONG) != 0);
+    tb.sim().run_until([&] { return tb.src().idle(); }, 10000, "drop of the extra beats");
+  }
+  SECTION("START with an invalid configuration") {
+    struct Bad {
+      int w, h;
+      void (*set)(elas::SupportParams&);
+    };
+    const Bad bad[] = {{8, 19, [](elas::SupportParams&) {}},
+                       {129, 19, [](elas::SupportParams&) {}},
+                       {37, 8, [](elas::SupportParams&) {}},
+                       {37, 129, [](elas::SupportParams&) {}},
+                       {37, 19, [](elas::SupportParams& q) { q.disp_num = 15; }},
+                       {37, 19, [](elas::SupportParams& q) { q.disp_num = 65; }},
+                       {37, 19, [](elas::SupportParams& q) { q.min_candidates = 1; }},
+                       {37, 19, [](elas::SupportParams& q) { q.min_candidates = 65; }},
+                       {37, 19, [](elas::SupportParams& q) { q.m2_excl = 3; }},
+                       {37, 19, [](elas::SupportParams& q) { q.redun_dist = 9; }}};
+    for (const auto& b : bad) {
+      elas::SupportParams q = p;
+      b.set(q);
+      tb.configure(b.w, b.h, q);
+      tb.start();
+      // The output frame is the trailer alone; nothing is consumed.
+      REQUIRE(tb.wait_frame(1000) == std::vector<std::uint32_t>{elas::make_trailer(0)});
+      REQUIRE((tb.status() & (r::STATUS_ERR_CONFIG | r::STATUS_BUSY | r::STATUS_DONE)) == r::STATUS_ERR_CONFIG);
+      tb.clear_status();
+    }
+    REQUIRE(tb.read(r::REG_FRAMES) == 0);
+  }
+  tb.clear_status();
+  REQUIRE(tb.status() == 0);
+  REQUIRE(tb.run(good, p) == want_good);
+  REQUIRE(tb.status() == r::STATUS_DONE);
+}
+
+TEST_CASE("support D=64: reset in the middle of a frame recovers", "[support][reset]") {
+  SupportBench<Vsupport64> tb(4, 0.8, 0.7);
+  const elas::SupportParams p = params_for(64);
+  for (int cut : {50, 900, 1500}) {
+    const elas::FrameBuffer fb = synth_frame(45, 33, static_cast<std::uint32_t>(cut));
+    tb.configure(fb.width, fb.height, p);
+    tb.start();
+    tb.src().push_frame(fb.words);
+    tb.sim().step(static_cast<std::uint64_t>(cut));
+    tb.src().clear();  // the DMA is reset too
+    tb.reset();
+    tb.snk().clear();  // a partial output frame
+    REQUIRE(tb.read(r::REG_STATUS) == 0);
+    REQUIRE(tb.read(r::REG_WIDTH) == 0);  // registers are reset too
+    const elas::FrameBuffer good = synth_frame(41, 17, static_cast<std::uint32_t>(cut + 1));
+    check_frame(tb, good, p, kSynth64);
+  }
+}
+
+TEST_CASE("support D=64: cycle budget, counters and the level interrupt", "[support][perf]") {
+  SupportBench<Vsupport64> tb;
+  const elas::SupportParams p = params_for(64);
+  for (const auto& [w, h] : std::vector<std::pair<int, int>>{{9, 9}, {40, 30}, {128, 64}}) {
+    const elas::FrameBuffer fb = synth_frame(w, h, 21);
+    tb.configure(w, h, p);
+    tb.write(r::REG_IRQ_EN, r::STATUS_DONE);
+    REQUIRE(tb.model().irq_o == 0);
+    tb.src().push_frame(fb.words);
+    tb.sim().step(3);  // the pixels are waiting when START arrives
+    const std::uint64_t t0 = tb.sim().cycles();
+    tb.start();
+    const auto got = tb.wait_frame(1000000);
+    const std::uint64_t elapsed = tb.sim().cycles() - t0;
+    REQUIRE(got == expected_records(fb, p, kSynth64));
+    const std::uint32_t cycles = tb.read(r::REG_CYCLES);
+    INFO(w << "x" << h << ": CYCLES " << cycles << ", elapsed " << elapsed << ", budget "
+           << SupportBench<Vsupport64>::budget(w, h));
+    REQUIRE(cycles <= SupportBench<Vsupport64>::budget(w, h));
+    REQUIRE(elapsed <= SupportBench<Vsupport64>::budget(w, h) + 8);  // + AXI-Lite write and skid buffers
+    REQUIRE(cycles >= static_cast<std::uint32_t>(w * h));
+    REQUIRE(tb.read(r::REG_IN_STALLS) == 0);
+    REQUIRE(tb.read(r::REG_OUT_STALLS) == 0);
+    REQUIRE(tb.read(r::REG_POINTS) == got.size() - 1);
+    tb.sim().step(2);
+    REQUIRE(tb.model().irq_o == 1);
+    tb.clear_status();
+    tb.sim().step(2);
+    REQUIRE(tb.model().irq_o == 0);
+  }
+}
+
+TEST_CASE("support D=128 (MaxWidth 2048): synthetic scene, defaults", "[support][d128]") {
+  SupportBench<Vsupport128> tb(9, 0.9, 0.8);
+  REQUIRE(tb.read(r::REG_NUM_DISP) == 128);
+  REQUIRE(tb.read(r::REG_MAX_WIDTH) == 2048);
+  const elas::FrameBuffer fb = synth_frame(200, 40, 31);
+  const elas::SupportParams p = params_for(128);
+  REQUIRE(expected_records(fb, p, kSynth128).size() > 50);
+  check_frame(tb, fb, p, kSynth128);
+  elas::SupportParams q = params_for(128);
+  q.disp_num = 100;
+  q.m2_excl = 2;
+  q.redun_dist = 4;
+  check_frame(tb, textured_frame(150, 25, 32, 100), q, kSynth128);
+}
+
+#ifdef ELAS_HAVE_CV
+#include "image_io.hpp"
+
+TEST_CASE("support D=128: real images (Middlebury tsukuba, cones)", "[support][d128][real]") {
+  SupportBench<Vsupport128> tb;
+  const std::string root = std::string(ELAS_SHARED_DIR) + "/datasets/";
+  struct Pair {
+    const char *l, *r;
+    int d;
+  };
+  const Pair pairs[] = {{"middlebury2001_tsukuba/im3.png", "middlebury2001_tsukuba/im4.png", 16},
+                        {"middlebury2003_cones/im2.png", "middlebury2003_cones/im6.png", 64}};
+  for (const auto& pr : pairs) {
+    const elas::ImageU8 l = elas::read_gray(root + pr.l), rt = elas::read_gray(root + pr.r);
+    const elas::FrameBuffer fb = elas::make_frame_buffer(l, rt);
+    const elas::SupportParams p = params_for(pr.d);
+    const auto want = expected_records(fb, p, kSynth128);
+    INFO(pr.l << ": " << want.size() - 1 << " records");
+    REQUIRE(want.size() > 1000);
+    check_frame(tb, fb, p, kSynth128);
+  }
+}
+#endif
