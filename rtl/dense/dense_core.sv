@@ -457,34 +457,29 @@ module dense_core #(
 
   always_ff @(posedge clk_i) begin
     if (!rst_ni) begin
-      busy_q       <= 1'b0;
-      run_q        <= 1'b0;
-      cycles_o     <= '0;
-      in_stalls_o  <= '0;
-      out_stalls_o <= '0;
-      frames_o     <= '0;
-      points_o     <= '0;
+      busy_q <= 1'b0;
+      run_q  <= 1'b0;
+    end else if (go) begin
+      busy_q <= 1'b1;
+      run_q  <= 1'b1;
     end else begin
-      if (go) begin
-        busy_q       <= 1'b1;
-        run_q        <= 1'b1;
-        cycles_o     <= '0;
-        in_stalls_o  <= '0;
-        out_stalls_o <= '0;
-        points_o     <= '0;
-      end else begin
-        if (push && out_last) run_q <= 1'b0;
-        if (frame_end) begin
-          busy_q   <= 1'b0;
-          frames_o <= frames_o + 1'b1;
-        end
-        if (busy_q) cycles_o <= cycles_o + 1'b1;
-        if (run_q && out_ok && !(pix_ok && grid_ok)) in_stalls_o <= in_stalls_o + 1'b1;
-        if (busy_q && m_axis_disp_tvalid && !m_axis_disp_tready) out_stalls_o <= out_stalls_o + 1'b1;
-        if (push && lr_ok) points_o <= points_o + 1'b1;
-      end
+      if (push && out_last) run_q <= 1'b0;
+      if (frame_end) busy_q <= 1'b0;
     end
   end
+
+  // Counters of the last frame (cleared at go) and of all frames.
+  event_counter #(.Width(CntWidth)) u_cycles (
+    .clk_i, .rst_ni, .clear_i(go), .inc_i(busy_q), .count_o(cycles_o));
+  event_counter #(.Width(CntWidth)) u_in_stalls (
+    .clk_i, .rst_ni, .clear_i(go), .inc_i(run_q && out_ok && !(pix_ok && grid_ok)), .count_o(in_stalls_o));
+  event_counter #(.Width(CntWidth)) u_out_stalls (
+    .clk_i, .rst_ni, .clear_i(go), .inc_i(busy_q && m_axis_disp_tvalid && !m_axis_disp_tready),
+    .count_o(out_stalls_o));
+  event_counter #(.Width(CntWidth)) u_points (
+    .clk_i, .rst_ni, .clear_i(go), .inc_i(push && lr_ok), .count_o(points_o));
+  event_counter #(.Width(CntWidth)) u_frames (
+    .clk_i, .rst_ni, .clear_i(1'b0), .inc_i(frame_end), .count_o(frames_o));
 
 `ifndef SYNTHESIS
   a_out_valid_held : assert property (@(posedge clk_i) disable iff (!rst_ni)
