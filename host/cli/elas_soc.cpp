@@ -323,21 +323,15 @@ int main(int argc, char** argv) {
     if (*m) return run_match(o, p);
     if (*e) return run_eval(e_disp, e_gt, e_scale, e_json, e_opt);
     if (*s) return run_synth(s_out, s_w, s_h, s_seed);
-  } catch (const UsageError& err) {
-    fmt::print(stderr, "elas-soc: {}\n", err.what());
-    return kExitBadInput;
-  } catch (const elas::FileError& err) {
-    fmt::print(stderr, "elas-soc: {}\n", err.what());
-    return kExitBadInput;
-  } catch (const elas::ParamError& err) {
-    fmt::print(stderr, "elas-soc: invalid parameter: {}\n", err.what());
-    return kExitBadInput;
-  } catch (const std::invalid_argument& err) {
-    fmt::print(stderr, "elas-soc: {}\n", err.what());
-    return kExitBadInput;
   } catch (const std::exception& err) {
-    fmt::print(stderr, "elas-soc: internal error: {}\n", err.what());
-    return 1;
+    // Bad input (a file, an option, a size) exits 2; anything else is ours.
+    const bool param = dynamic_cast<const elas::ParamError*>(&err) != nullptr;
+    const bool bad_input = param || dynamic_cast<const UsageError*>(&err) ||
+                           dynamic_cast<const elas::FileError*>(&err) ||
+                           dynamic_cast<const std::invalid_argument*>(&err);
+    fmt::print(stderr, "elas-soc: {}{}\n", param ? "invalid parameter: " : bad_input ? "" : "internal error: ",
+               err.what());
+    return bad_input ? kExitBadInput : 1;
   }
   return 0;
 }
