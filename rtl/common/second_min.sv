@@ -44,7 +44,6 @@ module second_min #(
   localparam int unsigned BW     = $clog2(Block);
   localparam int unsigned Win    = 2 * Block;
   localparam int unsigned NTree  = NB + Win;
-  localparam int unsigned SelW   = $clog2(NB + 1);
 
   // Lanes padded with one invalid block on each side: the window of two
   // blocks starting at padded block sel covers lanes (sel-1)*Block ...
@@ -53,10 +52,35 @@ module second_min #(
   assign pvalid = {{Block{1'b0}}, valid_i, {Block{1'b0}}};
   assign pval   = {{(Block*ValWidth){1'b0}}, val_i, {(Block*ValWidth){1'b0}}};
 
-  logic [SelW-1:0] sel;  // padded index of the window's first block
-  always_comb begin
-    // first block = d1's block, minus one if d1 lies in its lower half
-    sel = SelW'(d1_i >> BW) + SelW'(d1_i[BW-1]);
+  // d1 = Block * hi + lo. The window covers the blocks hi-1, hi (lo in the
+  // lower half) or hi, hi+1 (upper half); in padded blocks it starts at
+  // sel = hi + upper. No adders: everything is an equality with a constant
+  // or a function of (lo, excl), so the mask is one LUT level deep.
+  localparam int unsigned HiW = IdxWidth - BW;
+  logic [HiW-1:0] hi;
+  logic [BW-1:0]  lo;
+  logic           upper;
+  assign hi    = d1_i[IdxWidth-1:BW];
+  assign lo    = d1_i[BW-1:0];
+  assign upper = d1_i[BW-1];
+  logic [31:0] hi32;
+  assign hi32 = 32'(hi);
+
+  // Band mask of window lane k as a constant truth table over {excl, lo}:
+  // lane k of the window is padded lane sel*Block + k, i.e. offset
+  // k - Block + upper*Block - lo from d1.
+  localparam int unsigned TT = 1 << (ExclWidth + BW);
+  logic [Win-1:0] band;
+  for (genvar k = 0; k < Win; k++) begin : g_band
+    logic [TT-1:0] t;
+    for (genvar e = 0; e < (1 << ExclWidth); e++) begin : g_e
+      for (genvar l = 0; l < Block; l++) begin : g_l
+        localparam integer B   = Block;
+        localparam integer Off = k - B + ((l >= B / 2) ? B : 0) - l;
+        assign t[e * Block + l] = (Off >= -e) && (Off <= e);
+      end
+    end
+    assign band[k] = t[{excl_i, lo}];
   end
 
   logic [NTree-1:0]          tvalid_d, tvalid_q;
@@ -66,25 +90,19 @@ module second_min #(
   always_comb begin
     tvalid_d = '0;
     tval_d   = '0;
-    // window lanes, masked by the band
+    // window lanes (padded block q = sel), masked by the band
     for (int q = 0; q <= NB; q++) begin
-      if (sel == SelW'(q)) begin
+      if ((hi32 == 32'(q) && !upper) || (hi32 == 32'(q - 1) && upper)) begin
         for (int k = 0; k < Win; k++) begin
-          tvalid_d[NB + k]                      = pvalid[q*Block + k];
+          tvalid_d[NB + k]                      = pvalid[q*Block + k] && !band[k];
           tval_d[(NB + k)*ValWidth +: ValWidth] = pval[(q*Block + k)*ValWidth +: ValWidth];
         end
       end
     end
-    for (int k = 0; k < Win; k++) begin
-      logic [IdxWidth+1:0] lane, lo, hi;  // lane index + Block (padded coordinates)
-      lane = (IdxWidth+2)'(sel) * (IdxWidth+2)'(Block) + (IdxWidth+2)'(k);
-      lo   = (IdxWidth+2)'(d1_i) + (IdxWidth+2)'(Block) - (IdxWidth+2)'(excl_i);
-      hi   = (IdxWidth+2)'(d1_i) + (IdxWidth+2)'(Block) + (IdxWidth+2)'(excl_i);
-      if (lane >= lo && lane <= hi) tvalid_d[NB + k] = 1'b0;
-    end
-    // block minima of the blocks outside the window (unpadded sel-1, sel)
+    // block minima of the blocks outside the window (hi and hi -+ 1)
     for (int b = 0; b < NB; b++) begin
-      tvalid_d[b] = blk_valid_i[b] && (SelW'(b + 1) != sel) && (SelW'(b) != sel);
+      tvalid_d[b] = blk_valid_i[b] && hi32 != 32'(b) && !(upper && hi32 == 32'(b - 1)) &&
+                    !(!upper && hi32 == 32'(b + 1));
       tval_d[b*ValWidth +: ValWidth] = blk_min_i[b*ValWidth +: ValWidth];
     end
   end
