@@ -31,43 +31,37 @@ module popcount #(
   localparam int unsigned NB = (NA + 2) / 3;          // 4-bit sums
   localparam int unsigned Levels = $clog2(NB);        // binary adder levels
 
-  logic [3*NA-1:0]       bits_pad;
-  logic [2*NA-1:0]       sum_a;
+  // Level A: a full adder per bit triple (n, n + NA, n + 2 NA). Level B:
+  // three 2-bit sums (m, m + NB, m + 2 NB) -> 4 bits with explicit full and
+  // half adders, so that synthesis maps each output bit to one 6-input LUT
+  // instead of a carry chain. Both are written as whole-vector operations
+  // (bit-sliced), which also keeps the simulation model small and fast.
+  logic [3*NA-1:0]        bits_pad;
+  logic [NA-1:0]          sa, ca;            // level A: weight 1, weight 2
+  logic [3*NB-1:0]        sa_pad, ca_pad;
+  logic [NB-1:0]          p0, p1, q0, q1, r0, r1, t0, t1;
   logic [OutWidth*NB-1:0] sum_b_d, sum_b_q;
-  logic [UserWidth-1:0]  user_b_q;
+  logic [UserWidth-1:0]   user_b_q;
 
   assign bits_pad = (3*NA)'(bits_i);
-
-  // Level A: full adder per 3 bits. Level B: three 2-bit sums -> 4 bits,
-  // written as explicit full/half adders so that synthesis maps each output
-  // bit to one 6-input LUT instead of a carry chain.
-  logic [2*3*NB-1:0] sum_a_pad;
-  assign sum_a_pad = (2*3*NB)'(sum_a);
-
+  assign sa = bits_pad[0 +: NA] ^ bits_pad[NA +: NA] ^ bits_pad[2*NA +: NA];
+  assign ca = (bits_pad[0 +: NA] & bits_pad[NA +: NA]) | (bits_pad[0 +: NA] & bits_pad[2*NA +: NA]) |
+              (bits_pad[NA +: NA] & bits_pad[2*NA +: NA]);
+  assign sa_pad = (3*NB)'(sa);
+  assign ca_pad = (3*NB)'(ca);
+  // weight 1: p0; weight 2: p1 + q0 -> r0 (+ carry r1); weight 4: q1 + r1 -> t0, t1
+  assign p0 = sa_pad[0 +: NB] ^ sa_pad[NB +: NB] ^ sa_pad[2*NB +: NB];
+  assign p1 = (sa_pad[0 +: NB] & sa_pad[NB +: NB]) | (sa_pad[0 +: NB] & sa_pad[2*NB +: NB]) |
+              (sa_pad[NB +: NB] & sa_pad[2*NB +: NB]);
+  assign q0 = ca_pad[0 +: NB] ^ ca_pad[NB +: NB] ^ ca_pad[2*NB +: NB];
+  assign q1 = (ca_pad[0 +: NB] & ca_pad[NB +: NB]) | (ca_pad[0 +: NB] & ca_pad[2*NB +: NB]) |
+              (ca_pad[NB +: NB] & ca_pad[2*NB +: NB]);
+  assign r0 = q0 ^ p1;
+  assign r1 = q0 & p1;
+  assign t0 = q1 ^ r1;
+  assign t1 = q1 & r1;
   always_comb begin
-    for (int n = 0; n < NA; n++) begin
-      sum_a[2*n]   = bits_pad[3*n] ^ bits_pad[3*n+1] ^ bits_pad[3*n+2];
-      sum_a[2*n+1] = (bits_pad[3*n] & bits_pad[3*n+1]) | (bits_pad[3*n] & bits_pad[3*n+2]) |
-                     (bits_pad[3*n+1] & bits_pad[3*n+2]);
-    end
-  end
-
-  always_comb begin
-    for (int n = 0; n < NB; n++) begin
-      logic s0, s1, s2, c0, c1, c2, p0, p1, q0, q1, r0, r1, t0, t1;
-      {c0, s0} = sum_a_pad[6*n +: 2];
-      {c1, s1} = sum_a_pad[6*n+2 +: 2];
-      {c2, s2} = sum_a_pad[6*n+4 +: 2];
-      p0 = s0 ^ s1 ^ s2;                                   // weight 1
-      p1 = (s0 & s1) | (s0 & s2) | (s1 & s2);              // weight 2
-      q0 = c0 ^ c1 ^ c2;                                   // weight 2
-      q1 = (c0 & c1) | (c0 & c2) | (c1 & c2);              // weight 4
-      r0 = q0 ^ p1;                                        // weight 2
-      r1 = q0 & p1;                                        // weight 4
-      t0 = q1 ^ r1;                                        // weight 4
-      t1 = q1 & r1;                                        // weight 8
-      sum_b_d[OutWidth*n +: OutWidth] = OutWidth'({t1, t0, r0, p0});
-    end
+    for (int n = 0; n < NB; n++) sum_b_d[OutWidth*n +: OutWidth] = OutWidth'({t1[n], t0[n], r0[n], p0[n]});
   end
 
   always_ff @(posedge clk_i) begin
