@@ -91,7 +91,10 @@ module elas_support #(
   logic [6:0]  irq_en_q;
   logic [6:1]  status_q;           // DONE, ERR_CONFIG, ERR_SHORT, ERR_LONG (+ 2 unused)
   logic        start_req_q;
-  logic [31:0] cycles_q, in_stalls_q, out_stalls_q, frames_q;
+  // 28-bit counters: a wider increment would be the longest carry chain
+  // (> 8 levels); 2^28 cycles is 64 frames of 2048 x 2047.
+  localparam int unsigned CntW = 28;
+  logic [CntW-1:0] cycles_q, in_stalls_q, out_stalls_q, frames_q;
   logic [23:0] points;
   logic        busy;
 
@@ -159,10 +162,10 @@ module elas_support #(
       elas_regmap_pkg::REG_WIDTH:          rd_data = 32'(width_q);
       elas_regmap_pkg::REG_HEIGHT:         rd_data = 32'(height_q);
       elas_regmap_pkg::REG_DISP_NUM:       rd_data = 32'(disp_num_q);
-      elas_regmap_pkg::REG_CYCLES:         rd_data = cycles_q;
-      elas_regmap_pkg::REG_IN_STALLS:      rd_data = in_stalls_q;
-      elas_regmap_pkg::REG_OUT_STALLS:     rd_data = out_stalls_q;
-      elas_regmap_pkg::REG_FRAMES:         rd_data = frames_q;
+      elas_regmap_pkg::REG_CYCLES:         rd_data = 32'(cycles_q);
+      elas_regmap_pkg::REG_IN_STALLS:      rd_data = 32'(in_stalls_q);
+      elas_regmap_pkg::REG_OUT_STALLS:     rd_data = 32'(out_stalls_q);
+      elas_regmap_pkg::REG_FRAMES:         rd_data = 32'(frames_q);
       elas_regmap_pkg::REG_POINTS:         rd_data = 32'(points);
       elas_regmap_pkg::REG_MIN_CANDIDATES: rd_data = 32'(min_cand_q);
       elas_regmap_pkg::REG_M2_EXCL:        rd_data = 32'(m2_excl_q);
