@@ -192,13 +192,24 @@ module elas_support #(
   state_e state_q;
   logic [6:0] purge_q;
 
-  // Configuration check (SPEC §10) on the register values at START.
-  logic cfg_ok;
-  assign cfg_ok = width_q >= 16'(WMin) && width_q <= 16'(WMax) &&
-                  height_q >= 16'(SupportWindow) && height_q <= 16'(MaxHeight) &&
-                  disp_num_q >= 16'd16 && disp_num_q <= 16'(NumDisp) &&
-                  min_cand_q >= 16'd2 && min_cand_q <= 16'(NumDisp) &&
-                  m2_excl_q <= 2'd2 && 16'(redun_dist_q) <= 16'(RedunDistMax);
+  // Configuration check (SPEC §10), registered off the START path. A START
+  // is not taken in the cycle after a register write, so the check always
+  // describes the values that the frame latches.
+  logic cfg_ok, cfg_ok_q, wr_prev_q;
+  assign cfg_ok = cfg_ok_q;
+  always_ff @(posedge clk_i) begin
+    if (!rst_ni) begin
+      cfg_ok_q  <= 1'b0;
+      wr_prev_q <= 1'b0;
+    end else begin
+      cfg_ok_q  <= width_q >= 16'(WMin) && width_q <= 16'(WMax) &&
+                   height_q >= 16'(SupportWindow) && height_q <= 16'(MaxHeight) &&
+                   disp_num_q >= 16'd16 && disp_num_q <= 16'(NumDisp) &&
+                   min_cand_q >= 16'd2 && min_cand_q <= 16'(NumDisp) &&
+                   m2_excl_q <= 2'd2 && 16'(redun_dist_q) <= 16'(RedunDistMax);
+      wr_prev_q <= wr;
+    end
+  end
 
   // Frame configuration, latched at START (derived values precomputed).
   logic [XW-1:0]    f_w, f_wm1, f_w_rs, f_h, f_xint_max, f_xgrow, f_xcand;
@@ -212,7 +223,7 @@ module elas_support #(
   logic        out_ready;
   logic        adv;
 
-  assign start_take = start_req_q && state_q == S_IDLE && !packer_busy;
+  assign start_take = start_req_q && state_q == S_IDLE && !packer_busy && !wr_prev_q;
   assign busy       = state_q != S_IDLE || packer_busy;   // also while purging after reset
 
   always_ff @(posedge clk_i) begin
