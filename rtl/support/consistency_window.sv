@@ -51,13 +51,14 @@ module consistency_window #(
 
   // Derived registers.
   logic [XW-1:0] w_q_q;     // W - Q (wrap of the centre column)
-  logic [XW:0]   xhi_q;     // W - 1 + Q
-  logic [YW-1:0] ylo_q, yhi_q;  // first and last image row (+YOff)
+  logic [XW:0]   xlim_q [0:N-1];  // window column k inside iff cx <= W - 1 + Q - k
+  logic [YW:0]   ylim_q [0:N-1];  // window row k inside iff cy <= YOff + H - 1 + Q - k
   always_ff @(posedge clk_i) begin
     w_q_q <= w_i - XW'(Q);
-    xhi_q <= (XW+1)'(w_i) - 1 + (XW+1)'(Q);
-    ylo_q <= YW'(YOff);
-    yhi_q <= YW'(YOff) + YW'(h_i) - 1;
+    for (int k = 0; k < N; k++) begin
+      xlim_q[k] <= (XW+1)'(w_i) + (XW+1)'(Q) - (XW+1)'(k + 1);
+      ylim_q[k] <= (YW+1)'(YOff) + (YW+1)'(h_i) + (YW+1)'(Q) - (YW+1)'(k + 1);
+    end
   end
 
   // ---- stage 1: line buffer read; centre position
@@ -101,10 +102,9 @@ module consistency_window #(
       info2_q <= info1_q;
       for (int k = 0; k < N; k++) begin
         // row cy + k - Q inside 0..H-1; column cx + k - Q inside 0..W-1
-        row_ok_q[k] <= ((YW+1)'(cy1_q) + (YW+1)'(k) >= (YW+1)'(ylo_q) + (YW+1)'(Q)) &&
-                       ((YW+1)'(cy1_q) + (YW+1)'(k) <= (YW+1)'(yhi_q) + (YW+1)'(Q));
-        col_ok_q[k] <= ((XW+1)'(cx1_q) + (XW+1)'(k) >= (XW+1)'(Q)) &&
-                       ((XW+1)'(cx1_q) + (XW+1)'(k) <= xhi_q);
+        // (comparisons with constants and registers only: no adder in the path)
+        row_ok_q[k] <= cy1_q >= YW'(YOff + Q - k) && (YW+1)'(cy1_q) <= ylim_q[k];
+        col_ok_q[k] <= (k >= Q || cx1_q >= XW'(Q - k)) && (XW+1)'(cx1_q) <= xlim_q[k];
       end
       // The element right of the centre becomes the centre at the next shift.
       lo_neg_q <= win[(Q*N + Q + 1)*EW +: 8] < thresh_i;
