@@ -2,14 +2,11 @@
 
 #include <cmath>
 #include <cstring>
-#include <cstdio>
 #include <filesystem>
 #include <fstream>
-#include <limits>
 #include <opencv2/core.hpp>
 #include <opencv2/imgcodecs.hpp>
 #include <opencv2/imgproc.hpp>
-#include <sstream>
 
 #include "elas/dense.hpp"
 
