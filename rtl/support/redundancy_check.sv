@@ -12,7 +12,7 @@
 //               enabled cycle (outside the image with c_valid_i = 0);
 //             dist_i (<= RedunDistMax), thresh_i — registers;
 //             k_valid_o / k_d_o at (x_o, y_o) with info_o: the kept map.
-// Latency:    2 enabled cycles.
+// Latency:    3 enabled cycles.
 module redundancy_check #(
   parameter int unsigned RedunDistMax = 8,
   parameter int unsigned MaxWidth     = 2048,
@@ -41,48 +41,80 @@ module redundancy_check #(
   localparam int unsigned EW = 9;   // {kept, d}
   localparam int unsigned AW = $clog2(MaxWidth);
 
-  // ---- stage 1: rows above (element R - j = row y - j), the point itself
-  logic [(R+1)*EW-1:0] col;
-  logic [EW-1:0]       k_now;
-  line_buffer #(.DataWidth(EW), .Rows(R), .Depth(MaxWidth), .LateData(1'b1)) u_lb (
-    .clk_i, .en_i, .addr_i(x_i[AW-1:0]), .data_i(k_now), .col_o(col));
-
-  logic                 c_valid_q, lo_neg_q;
-  logic [7:0]           c_d_q, lo_q;
-  logic [8:0]           hi_q;
-  logic [XW-1:0]        x_q;
-  logic [YW-1:0]        y_q;
-  logic [InfoWidth-1:0] info_q;
+  // ---- stage 0: the point and its band d -+ REDUN_THRESH, registered so
+  // that no compare starts from an adder in the same cycle.
+  logic                 p_valid_q;
+  logic [7:0]           p_d_q;
+  logic [8:0]           p_lo_q, p_hi_q;   // p_lo_q[8]: d - thresh < 0
+  logic [XW-1:0]        p_x_q;
+  logic [YW-1:0]        p_y_q;
+  logic [InfoWidth-1:0] p_info_q;
   logic [R-1:0]         use_q;     // j = 1..R enabled (j <= dist)
   always_ff @(posedge clk_i) begin
     if (en_i) begin
-      c_valid_q <= c_valid_i;
-      c_d_q     <= c_d_i;
-      lo_neg_q  <= c_d_i < thresh_i;
-      lo_q      <= c_d_i - thresh_i;
-      hi_q      <= 9'(c_d_i) + 9'(thresh_i);
-      x_q       <= x_i;
-      y_q       <= y_i;
-      info_q    <= info_i;
+      p_valid_q <= c_valid_i;
+      p_d_q     <= c_d_i;
+      p_lo_q    <= 9'(c_d_i) - 9'(thresh_i);
+      p_hi_q    <= 9'(c_d_i) + 9'(thresh_i);
+      p_x_q     <= x_i;
+      p_y_q     <= y_i;
+      p_info_q  <= info_i;
     end
   end
   always_ff @(posedge clk_i) begin
     for (int j = 1; j <= R; j++) use_q[j-1] <= DistWidth'(j) <= dist_i;
   end
 
-  // Kept points of this row, hs_q[(j-1)*EW] = (x - j, y).
-  logic [R*EW-1:0] hs_q;
-  logic            hit;
+  // ---- stage 1: rows above (element R - j = row y - j), the point itself
+  logic [(R+1)*EW-1:0] col;
+  logic [EW-1:0]       k_now;
+  line_buffer #(.DataWidth(EW), .Rows(R), .Depth(MaxWidth), .LateData(1'b1)) u_lb (
+    .clk_i, .en_i, .addr_i(p_x_q[AW-1:0]), .data_i(k_now), .col_o(col));
+
+  logic                 c_valid_q;
+  logic [7:0]           c_d_q;
+  logic [8:0]           lo_q, hi_q;
+  logic [XW-1:0]        x_q;
+  logic [YW-1:0]        y_q;
+  logic [InfoWidth-1:0] info_q;
+  logic [R*EW-1:0]      hs_q;      // this row's decisions, [(j-1)*EW] = (x - j, y)
+  logic [R-1:0]         near_d, near_q;
+
+  // The row comparisons |d(x - j) - d(x)| <= REDUN_THRESH do not depend on
+  // the decisions, so they are made one cycle early (against the point in
+  // stage 0 and the disparities already in the pipeline: d(x - 1) is c_d_q,
+  // d(x - j) for j >= 2 is in hs_q). Only the AND with the kept bits stays
+  // in the one-cycle recurrence, which is then two LUT levels deep.
+  always_comb begin
+    for (int j = 1; j <= R; j++) begin
+      logic [7:0] dj;
+      dj = (j == 1) ? c_d_q : hs_q[(j-2)*EW +: 8];
+      near_d[j-1] = use_q[j-1] && p_x_q >= XW'(j) && (p_lo_q[8] || dj >= p_lo_q[7:0]) && 9'(dj) <= p_hi_q;
+    end
+  end
+
+  always_ff @(posedge clk_i) begin
+    if (en_i) begin
+      c_valid_q <= p_valid_q;
+      c_d_q     <= p_d_q;
+      lo_q      <= p_lo_q;
+      hi_q      <= p_hi_q;
+      x_q       <= p_x_q;
+      y_q       <= p_y_q;
+      info_q    <= p_info_q;
+      near_q    <= near_d;
+    end
+  end
+
+  logic hit;
   always_comb begin
     hit = 1'b0;
     for (int j = 1; j <= R; j++) begin
-      logic [EW-1:0] h, v;
-      h = hs_q[(j-1)*EW +: EW];
+      logic [EW-1:0] v;
       v = col[(R-j)*EW +: EW];
-      if (use_q[j-1] && h[8] && x_q >= XW'(j) &&
-          (lo_neg_q || h[7:0] >= lo_q) && 9'(h[7:0]) <= hi_q) hit = 1'b1;
+      if (near_q[j-1] && hs_q[(j-1)*EW + 8]) hit = 1'b1;
       if (use_q[j-1] && v[8] && y_q >= YW'(YOff + j) &&
-          (lo_neg_q || v[7:0] >= lo_q) && 9'(v[7:0]) <= hi_q) hit = 1'b1;
+          (lo_q[8] || v[7:0] >= lo_q[7:0]) && 9'(v[7:0]) <= hi_q) hit = 1'b1;
     end
     k_now = {c_valid_q && !hit, c_d_q};
   end
