@@ -14,6 +14,8 @@
 #include "Vmin_tree100.h"
 #include "Vpopcount24.h"
 #include "Vpopcount80.h"
+#include "Vpopcount_array24.h"
+#include "Vpopcount_array80.h"
 #include "Vsecond_min.h"
 #include "Vskid.h"
 #include "axil.hpp"
@@ -159,6 +161,76 @@ TEST_CASE("popcount: 24 bits (AddLevels 1), latency 3, counts exact", "[common][
   popcount_test<Vpopcount24>(24, 3, [](Vpopcount24& m, const std::vector<std::uint64_t>& w) {
     m.bits_i = static_cast<std::uint32_t>(w[0]);
   });
+}
+
+namespace {
+
+// Every lane gets its own random vector (all ones, all zeros, sparse, dense)
+// each cycle; the counts must come out per lane, Latency enabled cycles
+// later, with the side band, under random stalls.
+template <class M>
+void popcount_array_test(int lanes, int width, int latency) {
+  M m;
+  Sim<M> sim(m);
+  std::mt19937_64 rng(static_cast<std::uint64_t>(lanes * 1000 + width));
+  std::vector<std::vector<int>> expect;
+  std::bernoulli_distribution stall(0.25);
+  int outputs = 0;
+  for (int t = 0; t < 3000; ++t) {
+    std::vector<int> counts;
+    for (int l = 0; l < lanes; ++l) {
+      int count = 0;
+      for (int b0 = 0; b0 < width; b0 += 64) {
+        const int n = std::min(64, width - b0);
+        const int kind = static_cast<int>(rng() % 5);
+        std::uint64_t w = kind == 0 ? ~0ull : kind == 1 ? 0ull : kind == 2 ? rng() & rng() & rng() : rng() | rng();
+        if (n < 64) w &= (1ull << n) - 1;
+        count += __builtin_popcountll(w);
+        if constexpr (sizeof(m.bits_i) <= 8) {
+          m.bits_i = (m.bits_i & ~(((1ull << n) - 1) << (l * width + b0))) | (w << (l * width + b0));
+        } else {
+          set_bits(m.bits_i, l * width + b0, n, w);
+        }
+      }
+      counts.push_back(count);
+    }
+    expect.push_back(counts);
+    const bool en = !stall(rng);
+    m.user_i = static_cast<std::uint16_t>(expect.size() - 1);
+    m.en_i = en;
+    sim.step();
+    if (!en) {
+      expect.pop_back();
+      continue;
+    }
+    const int tag = static_cast<int>(expect.size()) - latency;
+    if (tag >= 0) {
+      REQUIRE(m.user_o == tag);
+      const int ow = 32 - __builtin_clz(static_cast<unsigned>(width));  // clog2(width + 1)
+      for (int l = 0; l < lanes; ++l) {
+        std::uint64_t got;
+        if constexpr (sizeof(m.count_o) <= 8) {
+          got = (static_cast<std::uint64_t>(m.count_o) >> (l * ow)) & ((1ull << ow) - 1);
+        } else {
+          got = get_bits(m.count_o, l * ow, ow);
+        }
+        REQUIRE(static_cast<int>(got) == expect[static_cast<std::size_t>(tag)][static_cast<std::size_t>(l)]);
+      }
+      ++outputs;
+    }
+  }
+  REQUIRE(outputs > 2000);
+}
+
+}  // namespace
+
+TEST_CASE("popcount_array: 5 lanes x 80 bits in DSP SIMD fields, latency 6, counts exact per lane",
+          "[common][popcount]") {
+  popcount_array_test<Vpopcount_array80>(5, 80, 6);
+}
+
+TEST_CASE("popcount_array: 7 lanes x 24 bits, latency 4, counts exact per lane", "[common][popcount]") {
+  popcount_array_test<Vpopcount_array24>(7, 24, 4);
 }
 
 TEST_CASE("min_tree: 100 lanes, 3 levels per stage: min, first argmin, valid, tap", "[common][min_tree]") {
