@@ -78,10 +78,8 @@ module dense_core #(
   localparam int unsigned PosWidth  = 14;                       // signed centre position
   localparam int unsigned ColWidth  = $clog2(MaxGridCols);
   localparam int unsigned RowWidth  = 12;
-  // popcount latency (see popcount.sv): 1 + ceil(clog2(ceil(ceil(Bits/3)/3)) / 2)
-  localparam int unsigned PcAdd     = 2;
-  localparam int unsigned PcNB      = ((Bits + 2) / 3 + 2) / 3;
-  localparam int unsigned Lp        = 1 + ($clog2(PcNB) + PcAdd - 1) / PcAdd;
+  // popcount_array latency: 1 + clog2(ceil(Bits/3))
+  localparam int unsigned Lp        = 1 + $clog2((Bits + 2) / 3);
   localparam int unsigned Sh        = 3 + Lp;
   localparam int unsigned Lt        = $clog2(NumDisp);            // min_tree, 1 level per stage
   localparam int unsigned DlDelay   = NumDisp - Lt;               // dense_delay_ram offset: St -> Sr
@@ -363,18 +361,17 @@ module dense_core #(
   end
 
   logic [NumDisp*HamWidth-1:0] ham;
+  logic [NumDisp*Bits-1:0]     xor_bits;
+  logic                        ham_user_unused;
   for (genvar d = 0; d < NumDisp; d++) begin : g_ham
-    logic [Bits-1:0] right;
-    logic            user_unused;
     if (d == 0) begin : g_d0
-      assign right = desc_r;
+      assign xor_bits[0 +: Bits] = desc_l ^ desc_r;
     end else begin : g_dn
-      assign right = rsh_q[(d-1)*Bits +: Bits];
+      assign xor_bits[d*Bits +: Bits] = desc_l ^ rsh_q[(d-1)*Bits +: Bits];
     end
-    popcount #(.Width(Bits), .AddLevels(PcAdd), .UserWidth(1)) u_pc (
-      .clk_i, .en_i(adv), .bits_i(desc_l ^ right), .user_i(1'b0),
-      .count_o(ham[d*HamWidth +: HamWidth]), .user_o(user_unused));
   end
+  popcount_array #(.Lanes(NumDisp), .Width(Bits), .UserWidth(1)) u_pc (
+    .clk_i, .en_i(adv), .bits_i(xor_bits), .user_i(1'b0), .count_o(ham), .user_o(ham_user_unused));
 
   // ---- costs ---------------------------------------------------------------------
   logic [NumDisp*CostWidth-1:0] cost;

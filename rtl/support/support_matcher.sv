@@ -1,7 +1,7 @@
 // support_matcher: F2 (SPEC §4) at one pixel per enabled cycle. Takes the
 // census descriptors of the left and right pixel at the same centre
 // position, keeps the last NumDisp right descriptors in a shift register,
-// computes all Hamming costs (pipelined popcount per lane), the first
+// computes all Hamming costs (popcount_array: adder trees in DSP slices), the first
 // minimum with its smallest index (min_tree), the minimum outside
 // d1 +- M2_EXCL (second_min) and the ratio / shift-sum test.
 //
@@ -17,8 +17,8 @@
 //             excl_i, ratio_i — registers (stable during a frame).
 //             s_valid_o / s_d_o — support disparity of that pixel, with
 //             info_o, Latency enabled cycles after the inputs.
-// Latency:    1 (shift register) + 3 (popcount) + 4 (min_tree, 2 levels per
-//             stage) + 6 (second_min) + 2 (test) = 16 enabled cycles.
+// Latency:    1 (shift register) + 6 (popcount_array) + 4 (min_tree, 2 levels
+//             per stage) + 6 (second_min) + 2 (test) = 19 enabled cycles.
 // No reset: the side band's valid bits are flushed by the caller.
 module support_matcher #(
   parameter int unsigned NumDisp   = 128,
@@ -67,27 +67,19 @@ module support_matcher #(
     end
   end
 
-  // ---- stage 2..4: costs
-  logic [Lanes*CW-1:0] cost;
-  logic [U0-1:0]       t_pc;
-  for (genvar d = 0; d < Lanes; d++) begin : g_lane
-    if (d < NumDisp) begin : g_pc
-      if (d == 0) begin : g_tag
-        popcount #(.Width(Bits), .AddLevels(2), .UserWidth(U0)) u_pc0 (
-          .clk_i, .en_i, .bits_i(cl_q ^ sr_q[d*Bits +: Bits]), .user_i({cand_q, info1_q}),
-          .count_o(cost[d*CW +: CW]), .user_o(t_pc));
-      end else begin : g_notag
-        logic tag_unused;
-        popcount #(.Width(Bits), .AddLevels(2), .UserWidth(1)) u_pc (
-          .clk_i, .en_i, .bits_i(cl_q ^ sr_q[d*Bits +: Bits]), .user_i(1'b0),
-          .count_o(cost[d*CW +: CW]), .user_o(tag_unused));
-      end
-    end else begin : g_pad
-      assign cost[d*CW +: CW] = '0;
-    end
+  // ---- stage 2..7: costs (level-A full adders in LUTs, adder tree in DSPs)
+  logic [Lanes*CW-1:0]      cost;
+  logic [U0-1:0]            t_pc;
+  logic [NumDisp*Bits-1:0]  xor_bits;
+  logic [NumDisp*CW-1:0]    cost_d;
+  for (genvar d = 0; d < NumDisp; d++) begin : g_lane
+    assign xor_bits[d*Bits +: Bits] = cl_q ^ sr_q[d*Bits +: Bits];
   end
+  popcount_array #(.Lanes(NumDisp), .Width(Bits), .UserWidth(U0)) u_pc (
+    .clk_i, .en_i, .bits_i(xor_bits), .user_i({cand_q, info1_q}), .count_o(cost_d), .user_o(t_pc));
+  assign cost = (Lanes*CW)'(cost_d);   // lanes NumDisp..Lanes-1: never candidates
 
-  // ---- stage 5..8: first minimum, block minima for m2
+  // ---- stage 8..11: first minimum, block minima for m2
   logic [Lanes-1:0]  valid_l;
   logic [U1-1:0]     t_t1;
   logic              v1;
@@ -103,7 +95,7 @@ module support_matcher #(
     .valid_o(v1), .min_o(m1), .idx_o(d1), .user_o(t_t1),
     .tap_valid_o(blk_v), .tap_min_o(blk_m));
 
-  // ---- stage 9..14: second minimum outside d1 +- excl
+  // ---- stage 12..17: second minimum outside d1 +- excl
   logic          v2;
   logic [CW-1:0] m2;
   logic [U2-1:0] t_m2;
@@ -115,7 +107,7 @@ module support_matcher #(
     .user_i({d1, m1, v1, t_t1[I1-1:0]}),
     .valid_o(v2), .min_o(m2), .user_o(t_m2));
 
-  // ---- stage 15: products; stage 16: the test
+  // ---- stage 18: products; stage 19: the test
   logic [CW+7:0]     prod_q, lhs_q;
   logic [CW-1:0]     sum_q, m1_q;
   logic              zero_ratio_q, pre_ok_q;
