@@ -5,9 +5,9 @@
 // the XOR folds into the same LUT, and the cheapest LUT work per input bit.
 // Its 2-bit sums then go through ceil(log2(ceil(Width/3))) SIMD stages:
 // stage s adds value i and value i + n_s of every lane into a field of
-// w_s = min(2 + s, OutWidth) bits; the fields of all lanes are packed
-// floor(48 / w_s) to a dsp_add48, and since every field is wide enough for
-// its sum no carry ever crosses into the next field. The packing between
+// w_s = min(2 + s, OutWidth) bits, all lanes' fields in one simd_add
+// (floor(48 / w_s) fields per DSP slice); every field is wide enough for its
+// sum, so no carry ever crosses into the next field. The packing between
 // stages is wiring.
 //
 // Parameters: Lanes, Width (>= 4), UserWidth (side band, same latency).
@@ -64,11 +64,8 @@ module popcount_array #(
     localparam int unsigned NOut  = n_at(st);
     localparam int unsigned WIn   = w_at(st - 1);
     localparam int unsigned WOut  = w_at(st);
-    localparam int unsigned F     = 48 / WOut;                 // fields per slice
-    localparam int unsigned NDsp  = (Lanes * NOut + F - 1) / F;
     logic [Lanes*NIn*WIn-1:0]   vin;
-    logic [Lanes*NOut*WOut-1:0] vout;
-    logic [NDsp*48-1:0]         opa, opb, sum;
+    logic [Lanes*NOut*WOut-1:0] opa, opb, vout;
     logic [UserWidth-1:0]       uin, u_q;
 
     if (st == 1) begin : g_first
@@ -79,31 +76,20 @@ module popcount_array #(
       assign uin = g_st[st-1].u_q;
     end
 
-    // field f = l * NOut + i sits in slice f / F at bit (f % F) * WOut
+    // field l * NOut + i = value i + value i + NOut of lane l
     always_comb begin
       opa = '0;
       opb = '0;
       for (int l = 0; l < Lanes; l++) begin
         for (int i = 0; i < NOut; i++) begin
-          opa[((l*NOut + i) / F)*48 + ((l*NOut + i) % F)*WOut +: WOut] =
-            WOut'(vin[(l*NIn + i)*WIn +: WIn]);
-          if (i + NOut < NIn)
-            opb[((l*NOut + i) / F)*48 + ((l*NOut + i) % F)*WOut +: WOut] =
-              WOut'(vin[(l*NIn + i + NOut)*WIn +: WIn]);
+          opa[(l*NOut + i)*WOut +: WOut] = WOut'(vin[(l*NIn + i)*WIn +: WIn]);
+          if (i + NOut < NIn) opb[(l*NOut + i)*WOut +: WOut] = WOut'(vin[(l*NIn + i + NOut)*WIn +: WIn]);
         end
       end
     end
 
-    for (genvar k = 0; k < NDsp; k++) begin : g_dsp
-      dsp_add48 #(.InReg(st == 1)) u_add (
-        .clk_i, .en_i, .a_i(opa[k*48 +: 48]), .b_i(opb[k*48 +: 48]), .sum_o(sum[k*48 +: 48]));
-    end
-
-    always_comb begin
-      for (int l = 0; l < Lanes; l++)
-        for (int i = 0; i < NOut; i++)
-          vout[(l*NOut + i)*WOut +: WOut] = sum[((l*NOut + i) / F)*48 + ((l*NOut + i) % F)*WOut +: WOut];
-    end
+    simd_add #(.Fields(Lanes * NOut), .Width(WOut), .InReg(st == 1)) u_add (
+      .clk_i, .en_i, .a_i(opa), .b_i(opb), .sum_o(vout));
 
     // side band: one register per slice register on the way
     if (st == 1) begin : g_u2
@@ -119,9 +105,6 @@ module popcount_array #(
         if (en_i) u_q <= uin;
       end
     end
-
-    logic [NDsp*48-1:0] sum_unused;  // field padding
-    assign sum_unused = sum;
   end
 
   assign count_o = g_st[Stages].vout;

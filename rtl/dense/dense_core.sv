@@ -73,6 +73,7 @@ module dense_core #(
   localparam int unsigned Bits      = DenseWindow * DenseWindow - 1;
   localparam int unsigned HamWidth  = $clog2(Bits + 1);
   localparam int unsigned CostWidth = $clog2(Bits + 255 + 2);
+  localparam int unsigned MaxCost   = Bits + 255;                // larger: not a candidate (dense_cost)
   localparam int unsigned XWidth    = $clog2(MaxWidth);
   localparam int unsigned DimWidth  = 13;                       // W, H <= 4095
   localparam int unsigned PosWidth  = 14;                       // signed centre position
@@ -280,9 +281,12 @@ module dense_core #(
   assign dmax0     = dmax_q;
 
   // The centre's cell row is never beyond the rows loaded (it only enters
-  // row g once rows_loaded > g), so "loaded" is an equality test.
+  // row g once rows_loaded > g), and the buffer loads at most two rows past
+  // the reader (which is at gy_q or one row behind), so rows_loaded - gy_q
+  // is 0, 1 or 2 (asserted below) and "loaded" is an inequality of the two
+  // low bits: one LUT on the path into adv.
   logic [RowWidth-1:0] rows_loaded;
-  assign grid_ok = !emit0 || rows_loaded != gy_q;
+  assign grid_ok = !emit0 || rows_loaded[1:0] != gy_q[1:0];
 
   // Stage metadata pipe 1 .. Sh-1: {emit, last, interior, dmax, gx, gy}.
   logic [MetaWidth-1:0] meta_q [1:Sh-1];
@@ -411,14 +415,14 @@ module dense_core #(
   logic [DispWidth+2:0] dl_r;
   dense_delay_ram #(.Width(DispWidth + 3), .Depth(DlDepth)) u_dl_delay (
     .clk_i, .en_i(adv), .delay_i($clog2(DlDepth)'(DlDelay)),
-    .data_i({tree_min != '1, tree_idx, tree_side}), .data_o(dl_r)
+    .data_i({tree_min <= CostWidth'(MaxCost), tree_idx, tree_side}), .data_o(dl_r)
   );
 
   // ---- left-right check ----------------------------------------------------------
   logic                 lr_ok;
   logic [DispWidth-1:0] lr_disp;
   logic [1:0]           lr_side;
-  dense_lr_check #(.NumDisp(NumDisp), .CostWidth(CostWidth), .UserWidth(2)) u_lr (
+  dense_lr_check #(.NumDisp(NumDisp), .CostWidth(CostWidth), .MaxCost(MaxCost), .UserWidth(2)) u_lr (
     .clk_i, .en_i(adv), .lr_en_i(lr_en_q), .lr_thresh_i(lr_thresh_q), .cost_i(cost),
     .dl_valid_i(dl_r[DispWidth+2]), .dl_i(dl_r[DispWidth+1:2]), .user_i(dl_r[1:0]),
     .ok_o(lr_ok), .disp_o(lr_disp), .user_o(lr_side)
@@ -483,6 +487,8 @@ module dense_core #(
     m_axis_disp_tvalid && !m_axis_disp_tready |=> m_axis_disp_tvalid);
   a_out_stable : assert property (@(posedge clk_i) disable iff (!rst_ni)
     m_axis_disp_tvalid && !m_axis_disp_tready |=> $stable({m_axis_disp_tlast, m_axis_disp_tdata}));
+  a_rows_ahead : assert property (@(posedge clk_i) disable iff (!rst_ni)
+    emit0 |-> RowWidth'(rows_loaded - gy_q) <= RowWidth'(2));
   a_push_room : assert property (@(posedge clk_i) disable iff (!rst_ni) push |-> out_ok);
 `endif
 endmodule

@@ -1,8 +1,9 @@
 // dense_cost: candidate set and penalised cost of every disparity lane
 // (SPEC §9): candidate iff d <= dmax and (|d - mu| <= PLANE_RADIUS with a
 // prior, or mask bit d); E = Hamming + PEN[|d - mu|] in the band, + PEN_OUT
-// outside it; non-candidates carry the all-ones cost (larger than any real
-// cost: CostWidth leaves room above Bits + 255).
+// outside it; a non-candidate's cost is NoneBase + Hamming, in
+// [NoneBase, 2^CostWidth) and so larger than any real cost (<= Bits + 255,
+// the consumers' MaxCost): they test cost > MaxCost for "none".
 //
 // The penalty needs no per-lane table look-up: |d - mu| <= 7 is decided per
 // lane, and inside that range d - mu is fixed by (d - mu) mod 16, so one
@@ -19,7 +20,8 @@ module dense_cost #(
   parameter int unsigned NumDisp   = 128,
   parameter int unsigned HamWidth  = 5,
   parameter int unsigned CostWidth = 9,
-  parameter int unsigned DispWidth = $clog2(NumDisp)
+  parameter int unsigned DispWidth = $clog2(NumDisp),
+  parameter int unsigned NoneBase  = (1 << CostWidth) - (1 << HamWidth)
 ) (
   input  logic                          clk_i,
   input  logic                          en_i,
@@ -93,15 +95,19 @@ module dense_cost #(
     end
   end
 
+  // Per lane only the addend is chosen in LUTs (one 6-input function per
+  // bit: le, near, band, mask, PEN bit, PEN_OUT bit); the addition itself
+  // runs in DSP SIMD fields. A non-candidate gets NoneBase + Hamming, which
+  // stays inside CostWidth bits and above every real cost.
+  logic [NumDisp*CostWidth-1:0] addend, ham_ext;
   for (genvar d = 0; d < NumDisp; d++) begin : g_lane
-    logic                 cand;
-    logic [7:0]           pen;
-    logic [CostWidth-1:0] cost_q;
+    logic       cand;
+    logic [7:0] pen;
     assign cand = le_q[d] && ((near_q[d] && band_q[d % 16]) || mask_i[d]);
     assign pen  = near_q[d] ? pen_q[8*(d % 16) +: 8] : pen_out_i;
-    always_ff @(posedge clk_i) begin
-      if (en_i) cost_q <= cand ? CostWidth'(ham_i[d*HamWidth +: HamWidth]) + CostWidth'(pen) : '1;
-    end
-    assign cost_o[d*CostWidth +: CostWidth] = cost_q;
+    assign addend[d*CostWidth +: CostWidth]  = cand ? CostWidth'(pen) : CostWidth'(NoneBase);
+    assign ham_ext[d*CostWidth +: CostWidth] = CostWidth'(ham_i[d*HamWidth +: HamWidth]);
   end
+  simd_add #(.Fields(NumDisp), .Width(CostWidth), .InReg(1'b0)) u_add (
+    .clk_i, .en_i, .a_i(addend), .b_i(ham_ext), .sum_o(cost_o));
 endmodule

@@ -7,20 +7,21 @@
 // with E(x, 0), slot j takes slot j-1 and E(x, j). Slot D-1 is then final:
 // dR(x - D + 1). Pixels continue across rows and frames as one stream, which
 // is safe because a lane that would mix rows (d > x - rd) is never a
-// candidate, so its cost is the all-ones "none". The finished dR values go
+// candidate, so its cost is above MaxCost ("none"). The finished dR values go
 // into a ring (2D entries, block/LUT RAM); the left result arrives D+1 steps
 // after its costs (delayed by the caller) and reads dR(x - dL) from the ring.
 //
 // Parameters: NumDisp (D); CostWidth; UserWidth — side band carried with the
-//             left result.
-// Timing:     cost_i at step k (lane d at [d*CostWidth +: CostWidth], all ones
-//             = not a candidate); the left result of the pixel whose costs
+//             left result; MaxCost — largest real cost (larger = none).
+// Timing:     cost_i at step k (lane d at [d*CostWidth +: CostWidth], above
+//             MaxCost = not a candidate); the left result of the pixel whose costs
 //             came at step k must be presented at step k + D + 1; its
 //             verdict comes two steps later (ok_o, disp_o, user_o).
 // No reset (pure datapath: stale entries only ever meet non-candidates).
 module dense_lr_check #(
   parameter int unsigned NumDisp   = 128,
   parameter int unsigned CostWidth = 9,
+  parameter int unsigned MaxCost   = 279,
   parameter int unsigned UserWidth = 1,
   parameter int unsigned DispWidth = $clog2(NumDisp)
 ) (
@@ -70,7 +71,7 @@ module dense_lr_check #(
   logic [DispWidth:0]   thresh_c;   // LR_THRESH clamped to D (larger never differs)
   assign thresh_c = 9'(lr_thresh_i) > 9'(NumDisp) ? (DispWidth+1)'(NumDisp) : (DispWidth+1)'(lr_thresh_i);
 
-  assign last_slot_present = acc_cost_q[(NumDisp-1)*CostWidth +: CostWidth] != '1;
+  assign last_slot_present = acc_cost_q[(NumDisp-1)*CostWidth +: CostWidth] <= CostWidth'(MaxCost);
 
   always_ff @(posedge clk_i) begin
     if (en_i) begin

@@ -149,9 +149,11 @@ TEST_CASE("dense_grid_buffer: short and long grid frames", "[dense][grid]") {
 }
 
 TEST_CASE("dense_lr_check: shift array of D accumulators vs SPEC §9", "[dense][lr]") {
-  // Vdense_lr_check: NumDisp 16, CostWidth 9. A row of random costs with
-  // "none" (all ones) lanes where d > x - rd; dL of each pixel from the
-  // costs; the verdict must match the right-view argmin computed directly.
+  // Vdense_lr_check: NumDisp 16, CostWidth 9, MaxCost 279. A row of random
+  // costs with "none" lanes (where d > x - rd, and random non-candidates)
+  // fed as dense_cost makes them: any value in [480, 511]; dL of each pixel
+  // from the costs; the verdict must match the right-view argmin computed
+  // directly.
   constexpr int kD = 16, kInf = 511;
   Vdense_lr_check m;
   Sim<Vdense_lr_check> sim(m);
@@ -164,7 +166,7 @@ TEST_CASE("dense_lr_check: shift array of D accumulators vs SPEC §9", "[dense][
     m.lr_thresh_i = static_cast<std::uint8_t>(thresh);
     std::vector<std::vector<int>> cost(w, std::vector<int>(kD, kInf));
     std::vector<int> dl(w, -1);
-    const int range = trial == 3 ? 3 : 40;   // small range: many ties
+    const int range = trial == 3 ? 3 : trial == 1 ? 280 : 40;   // 3: many ties; 280: up to MaxCost
     for (int x = rd; x < w - rd; ++x) {
       int best = INT_MAX;
       for (int d = 0; d <= std::min(kD - 1, x - rd); ++d) {
@@ -189,7 +191,8 @@ TEST_CASE("dense_lr_check: shift array of D accumulators vs SPEC §9", "[dense][
     std::vector<int> got;
     for (int k = 0; k < w + kD + 3; ++k) {
       for (int d = 0; d < kD; ++d) {
-        const int c = k < w ? cost[k][d] : kInf;
+        int c = k < w ? cost[k][d] : kInf;
+        if (c == kInf) c = 480 + static_cast<int>(rng() % 32);
         const int bit = d * 9;
         for (int b = 0; b < 9; ++b) {
           const int pos = bit + b;

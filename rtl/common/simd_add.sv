@@ -1,0 +1,46 @@
+// simd_add: Fields independent additions sum[f] = a[f] + b[f] of Width-bit
+// fields, packed floor(48 / Width) to a dsp_add48 slice. The caller keeps
+// every sum below 2^Width (no carry may leave a field: it would land in the
+// next one); the result is the sum modulo 2^Width per field.
+//
+// Parameters: Fields, Width (1..48), InReg (dsp_add48: 1 = inputs
+//             registered in the slice).
+// Ports:      en_i; a_i/b_i/sum_o[f*Width +: Width].
+// Latency:    1 + InReg enabled cycles.
+// No reset (pure datapath).
+module simd_add #(
+  parameter int unsigned Fields = 16,
+  parameter int unsigned Width  = 3,
+  parameter bit          InReg  = 1'b0
+) (
+  input  logic                    clk_i,
+  input  logic                    en_i,
+  input  logic [Fields*Width-1:0] a_i,
+  input  logic [Fields*Width-1:0] b_i,
+  output logic [Fields*Width-1:0] sum_o
+);
+  localparam int unsigned F    = 48 / Width;             // fields per slice
+  localparam int unsigned NDsp = (Fields + F - 1) / F;
+
+  logic [NDsp*48-1:0] opa, opb, sum;
+  always_comb begin
+    opa = '0;
+    opb = '0;
+    for (int f = 0; f < Fields; f++) begin
+      opa[(f / F)*48 + (f % F)*Width +: Width] = a_i[f*Width +: Width];
+      opb[(f / F)*48 + (f % F)*Width +: Width] = b_i[f*Width +: Width];
+    end
+  end
+
+  for (genvar k = 0; k < NDsp; k++) begin : g_dsp
+    dsp_add48 #(.InReg(InReg)) u_add (
+      .clk_i, .en_i, .a_i(opa[k*48 +: 48]), .b_i(opb[k*48 +: 48]), .sum_o(sum[k*48 +: 48]));
+  end
+
+  always_comb begin
+    for (int f = 0; f < Fields; f++) sum_o[f*Width +: Width] = sum[(f / F)*48 + (f % F)*Width +: Width];
+  end
+
+  logic [NDsp*48-1:0] sum_unused;  // padding between and after the fields
+  assign sum_unused = sum;
+endmodule
