@@ -6,7 +6,7 @@ ALOE      := /usr/share/doc/opencv-doc/examples/data
 DEMO_OUT  := out/demo
 ELAS      := $(BUILD)/bin/elas-soc
 
-.PHONY: all deps configure build verilate test demo synth-estimate lint cross clean
+.PHONY: all deps configure build verilate test demo synth-estimate check-primitives lint cross clean
 
 all: build
 
@@ -34,6 +34,10 @@ demo: deps configure
 
 synth-estimate:
 	@scripts/synth-estimate.sh $(BUILD)/synth
+
+# SAT proofs: vendor-primitive branches (DSP48E1, LUT6) == simulated models
+check-primitives:
+	@scripts/check-primitives-equiv.sh
 
 lint:
 	@scripts/lint.sh

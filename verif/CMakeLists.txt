@@ -42,3 +42,11 @@ foreach(sub ${ELAS_VERIF_SUBDIRS})
     add_subdirectory(${sub})
   endif()
 endforeach()
+
+# The RTL's vendor-primitive branches (what synthesis builds) against the
+# behavioural models simulated above: SAT proofs with Yosys's cell models.
+find_program(ELAS_YOSYS yosys)
+if(ELAS_YOSYS)
+  add_test(NAME rtl.primitives_equiv
+           COMMAND bash ${CMAKE_SOURCE_DIR}/scripts/check-primitives-equiv.sh --quick)
+endif()

@@ -1,8 +1,8 @@
-// popcount_array: population counts of Lanes vectors of Width bits each, one
-// set per enabled cycle, with the adder tree in DSP48E1 slices instead of
-// LUTs. Level A (LUTs) adds each bit triple with a full adder — a 6-input
-// cone per output when the bits are an XOR of two registered vectors, so
-// the XOR folds into the same LUT, and the cheapest LUT work per input bit.
+// popcount_array: Hamming distances popcount(a ^ b) of Lanes pairs of
+// Width-bit vectors, one set per enabled cycle, with the adder tree in
+// DSP48E1 slices instead of LUTs. Level A adds each XOR triple with a full
+// adder (xor_full_adder: two LUT6 per three bit pairs, the cheapest LUT work
+// per input bit).
 // Its 2-bit sums then go through ceil(log2(ceil(Width/3))) SIMD stages:
 // stage s adds value i and value i + n_s of every lane into a field of
 // w_s = min(2 + s, OutWidth) bits, all lanes' fields in one simd_add
@@ -10,28 +10,37 @@
 // sum, so no carry ever crosses into the next field. The packing between
 // stages is wiring.
 //
-// Parameters: Lanes, Width (>= 4), UserWidth (side band, same latency).
-// Ports:      en_i — advance; bits_i[l*Width +: Width] — lane l;
+// DspXor = 1 moves level A into DSP logic units too (48 XOR bits per slice,
+// then SIMD stages from 1-bit values): no LUT at all, about 2 DSP slices
+// per 24-bit lane instead of 0.75.
+//
+// Parameters: Lanes, Width (>= 4), UserWidth (side band, same latency),
+//             DspXor.
+// Ports:      en_i — advance; a_i/b_i[l*Width +: Width] — lane l;
 //             count_o[l*OutWidth +: OutWidth] — its population count;
 //             user_i / user_o.
-// Latency:    1 + Stages enabled cycles (Width 80: 6; Width 24: 4); the
-//             level-A sums are registered in the first stage's DSP input
-//             registers.
+// Latency:    1 + Stages enabled cycles, Stages = clog2(level-A values per
+//             lane): Width 80: 6; Width 24: 4 (DspXor: 1 + clog2(Width),
+//             24 bits: 6). Without DspXor the level-A sums are registered in
+//             the first stage's DSP input registers.
 // No reset (pure datapath).
 module popcount_array #(
   parameter int unsigned Lanes     = 128,
   parameter int unsigned Width     = 80,
   parameter int unsigned UserWidth = 1,
+  parameter bit          DspXor    = 1'b0,
   parameter int unsigned OutWidth  = $clog2(Width + 1)
 ) (
   input  logic                      clk_i,
   input  logic                      en_i,
-  input  logic [Lanes*Width-1:0]    bits_i,
+  input  logic [Lanes*Width-1:0]    a_i,
+  input  logic [Lanes*Width-1:0]    b_i,
   input  logic [UserWidth-1:0]      user_i,
   output logic [Lanes*OutWidth-1:0] count_o,
   output logic [UserWidth-1:0]      user_o
 );
-  localparam int unsigned NA     = (Width + 2) / 3;   // level-A sums per lane
+  localparam int unsigned NA     = DspXor ? Width : (Width + 2) / 3;  // level-A values per lane
+  localparam int unsigned WA     = DspXor ? 1 : 2;                    // and their width
   localparam int unsigned Stages = $clog2(NA);
 
   // values per lane after stage s, and their field width
@@ -42,20 +51,59 @@ module popcount_array #(
     n_at = n;
   endfunction
   function automatic int unsigned w_at(input int unsigned s);
-    w_at = (2 + s > OutWidth) ? OutWidth : 2 + s;
+    w_at = (WA + s > OutWidth) ? OutWidth : WA + s;
   endfunction
 
-  // ---- level A: 2-bit sums of bit triples (n, n + NA, n + 2 NA) per lane
-  logic [Lanes*NA*2-1:0] va;
-  for (genvar l = 0; l < Lanes; l++) begin : g_lane
-    logic [3*NA-1:0] b;
-    logic [NA-1:0]   s, c;
-    assign b = (3*NA)'(bits_i[l*Width +: Width]);
-    assign s = b[0 +: NA] ^ b[NA +: NA] ^ b[2*NA +: NA];
-    assign c = (b[0 +: NA] & b[NA +: NA]) | (b[0 +: NA] & b[2*NA +: NA]) | (b[NA +: NA] & b[2*NA +: NA]);
-    for (genvar n = 0; n < NA; n++) begin : g_v
-      assign va[(l*NA + n)*2 +: 2] = {c[n], s[n]};
+  logic [Lanes*NA*WA-1:0] va;   // level-A values
+  logic [UserWidth-1:0]   ua;   // side band aligned with va
+
+  if (DspXor) begin : g_xor
+    // ---- level A in DSP logic units: the XOR bits themselves (1 cycle)
+    localparam int unsigned NX = (Lanes * Width + 47) / 48;
+    logic [NX*48-1:0] xa, xb, xo;
+    logic [UserWidth-1:0] ua_q;
+    assign xa = (NX*48)'(a_i);
+    assign xb = (NX*48)'(b_i);
+    for (genvar k = 0; k < NX; k++) begin : g_dsp
+      dsp_alu48 #(.InReg(1'b0), .Xor(1'b1)) u_xor (
+        .clk_i, .en_i, .a_i(xa[k*48 +: 48]), .b_i(xb[k*48 +: 48]), .sum_o(xo[k*48 +: 48]));
     end
+    assign va = xo[Lanes*Width-1:0];
+    always_ff @(posedge clk_i) begin
+      if (en_i) ua_q <= user_i;
+    end
+    assign ua = ua_q;
+    logic [NX*48-1:0] xo_unused;  // padding of the last slice
+    assign xo_unused = xo;
+  end else begin : g_lut
+    // ---- level A in LUTs: 2-bit sums of the XOR triples (n, n + NA, n + 2 NA).
+    // Synthesis instantiates xor_full_adder (two LUT6 each); simulation uses
+    // the same sums as whole-vector operations, because 3,456 tiny instances
+    // make the verilated C++ of a 128-lane array take tens of minutes to
+    // compile. scripts/check-primitives-equiv.sh proves both branches of this
+    // module equal.
+    for (genvar l = 0; l < Lanes; l++) begin : g_lane
+      logic [3*NA-1:0] a, b;
+      assign a = (3*NA)'(a_i[l*Width +: Width]);
+      assign b = (3*NA)'(b_i[l*Width +: Width]);
+`ifdef SYNTHESIS
+      for (genvar n = 0; n < NA; n++) begin : g_v
+        xor_full_adder u_fa (
+          .a_i({a[2*NA + n], a[NA + n], a[n]}), .b_i({b[2*NA + n], b[NA + n], b[n]}),
+          .s_o(va[(l*NA + n)*2]), .c_o(va[(l*NA + n)*2 + 1]));
+      end
+`else
+      logic [3*NA-1:0] x;
+      logic [NA-1:0]   s, c;
+      assign x = a ^ b;
+      assign s = x[0 +: NA] ^ x[NA +: NA] ^ x[2*NA +: NA];
+      assign c = (x[0 +: NA] & x[NA +: NA]) | (x[0 +: NA] & x[2*NA +: NA]) | (x[NA +: NA] & x[2*NA +: NA]);
+      for (genvar n = 0; n < NA; n++) begin : g_v
+        assign va[(l*NA + n)*2 +: 2] = {c[n], s[n]};
+      end
+`endif
+    end
+    assign ua = user_i;
   end
 
   // ---- SIMD stages
@@ -70,7 +118,7 @@ module popcount_array #(
 
     if (st == 1) begin : g_first
       assign vin = va;
-      assign uin = user_i;
+      assign uin = ua;
     end else begin : g_next
       assign vin = g_st[st-1].vout;
       assign uin = g_st[st-1].u_q;
@@ -88,11 +136,11 @@ module popcount_array #(
       end
     end
 
-    simd_add #(.Fields(Lanes * NOut), .Width(WOut), .InReg(st == 1)) u_add (
+    simd_add #(.Fields(Lanes * NOut), .Width(WOut), .InReg(st == 1 && !DspXor)) u_add (
       .clk_i, .en_i, .a_i(opa), .b_i(opb), .sum_o(vout));
 
     // side band: one register per slice register on the way
-    if (st == 1) begin : g_u2
+    if (st == 1 && !DspXor) begin : g_u2
       logic [UserWidth-1:0] u1_q;
       always_ff @(posedge clk_i) begin
         if (en_i) begin

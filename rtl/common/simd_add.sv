@@ -1,9 +1,9 @@
 // simd_add: Fields independent additions sum[f] = a[f] + b[f] of Width-bit
-// fields, packed floor(48 / Width) to a dsp_add48 slice. The caller keeps
+// fields, packed floor(48 / Width) to a dsp_alu48 slice. The caller keeps
 // every sum below 2^Width (no carry may leave a field: it would land in the
 // next one); the result is the sum modulo 2^Width per field.
 //
-// Parameters: Fields, Width (1..48), InReg (dsp_add48: 1 = inputs
+// Parameters: Fields, Width (1..48), InReg (dsp_alu48: 1 = inputs
 //             registered in the slice).
 // Ports:      en_i; a_i/b_i/sum_o[f*Width +: Width].
 // Latency:    1 + InReg enabled cycles.
@@ -33,7 +33,7 @@ module simd_add #(
   end
 
   for (genvar k = 0; k < NDsp; k++) begin : g_dsp
-    dsp_add48 #(.InReg(InReg)) u_add (
+    dsp_alu48 #(.InReg(InReg)) u_add (
       .clk_i, .en_i, .a_i(opa[k*48 +: 48]), .b_i(opb[k*48 +: 48]), .sum_o(sum[k*48 +: 48]));
   end
 

@@ -79,8 +79,8 @@ module dense_core #(
   localparam int unsigned PosWidth  = 14;                       // signed centre position
   localparam int unsigned ColWidth  = $clog2(MaxGridCols);
   localparam int unsigned RowWidth  = 12;
-  // popcount_array latency: 1 + clog2(ceil(Bits/3))
-  localparam int unsigned Lp        = 1 + $clog2((Bits + 2) / 3);
+  // popcount_array latency with DspXor: 1 + clog2(Bits)
+  localparam int unsigned Lp        = 1 + $clog2(Bits);
   localparam int unsigned Sh        = 3 + Lp;
   localparam int unsigned Lt        = $clog2(NumDisp);            // min_tree, 1 level per stage
   localparam int unsigned DlDelay   = NumDisp - Lt;               // dense_delay_ram offset: St -> Sr
@@ -365,17 +365,12 @@ module dense_core #(
   end
 
   logic [NumDisp*HamWidth-1:0] ham;
-  logic [NumDisp*Bits-1:0]     xor_bits;
   logic                        ham_user_unused;
-  for (genvar d = 0; d < NumDisp; d++) begin : g_ham
-    if (d == 0) begin : g_d0
-      assign xor_bits[0 +: Bits] = desc_l ^ desc_r;
-    end else begin : g_dn
-      assign xor_bits[d*Bits +: Bits] = desc_l ^ rsh_q[(d-1)*Bits +: Bits];
-    end
-  end
-  popcount_array #(.Lanes(NumDisp), .Width(Bits), .UserWidth(1)) u_pc (
-    .clk_i, .en_i(adv), .bits_i(xor_bits), .user_i(1'b0), .count_o(ham), .user_o(ham_user_unused));
+  // All in DSP slices (XOR and adder tree): the dense core's LUTs go to the
+  // penalties, the argmin and the left-right check.
+  popcount_array #(.Lanes(NumDisp), .Width(Bits), .UserWidth(1), .DspXor(1'b1)) u_pc (
+    .clk_i, .en_i(adv), .a_i({NumDisp{desc_l}}), .b_i({rsh_q, desc_r}), .user_i(1'b0), .count_o(ham),
+    .user_o(ham_user_unused));
 
   // ---- costs ---------------------------------------------------------------------
   logic [NumDisp*CostWidth-1:0] cost;

@@ -281,9 +281,10 @@ module elas_support #(
   logic [XW-1:0] hx_q;
   logic [YW-1:0] hy_q;
   logic          short_q, drop_q;
+  logic          in_rows_q;      // hy_q < f_hend, kept as a flag: off the adv path
   logic          need_px, px_from_in, px_ok, head_last_px;
 
-  assign need_px      = state_q == S_RUN && hy_q < f_hend;
+  assign need_px      = state_q == S_RUN && in_rows_q;
   assign px_from_in   = need_px && !short_q;
   assign px_ok        = !px_from_in || (pix_valid && !drop_q);
   assign head_last_px = hx_q == f_wm1 && hy_q == f_hlast;
@@ -298,17 +299,20 @@ module elas_support #(
     if (!rst_ni) begin
       hx_q    <= '0;
       hy_q    <= YW'(YOff);
+      in_rows_q <= 1'b0;
       short_q <= 1'b0;
       drop_q  <= 1'b0;
     end else begin
       if (start_take) begin
         hx_q    <= '0;
         hy_q    <= YW'(YOff);
+        in_rows_q <= 1'b1;             // a frame that runs has HEIGHT >= 1
         short_q <= 1'b0;
       end else if (adv && state_q == S_RUN) begin
         if (hx_q == f_wm1) begin
           hx_q <= '0;
           hy_q <= hy_q + 1;
+          if (hy_q == f_hlast) in_rows_q <= 1'b0;
         end else begin
           hx_q <= hx_q + 1;
         end
@@ -461,6 +465,8 @@ module elas_support #(
   end
 
 `ifndef SYNTHESIS
+  a_in_rows : assert property (@(posedge clk_i) disable iff (!rst_ni)
+    state_q == S_RUN |-> in_rows_q == (hy_q < f_hend));
   a_pix_never_lost : assert property (@(posedge clk_i) disable iff (!rst_ni)
     pix_pop |-> pix_valid || !px_from_in || drop_q);
   a_out_accepts : assert property (@(posedge clk_i) disable iff (!rst_ni)

@@ -70,13 +70,10 @@ module support_matcher #(
   // ---- stage 2..7: costs (level-A full adders in LUTs, adder tree in DSPs)
   logic [Lanes*CW-1:0]      cost;
   logic [U0-1:0]            t_pc;
-  logic [NumDisp*Bits-1:0]  xor_bits;
   logic [NumDisp*CW-1:0]    cost_d;
-  for (genvar d = 0; d < NumDisp; d++) begin : g_lane
-    assign xor_bits[d*Bits +: Bits] = cl_q ^ sr_q[d*Bits +: Bits];
-  end
   popcount_array #(.Lanes(NumDisp), .Width(Bits), .UserWidth(U0)) u_pc (
-    .clk_i, .en_i, .bits_i(xor_bits), .user_i({cand_q, info1_q}), .count_o(cost_d), .user_o(t_pc));
+    .clk_i, .en_i, .a_i({NumDisp{cl_q}}), .b_i(sr_q), .user_i({cand_q, info1_q}), .count_o(cost_d),
+    .user_o(t_pc));
   assign cost = (Lanes*CW)'(cost_d);   // lanes NumDisp..Lanes-1: never candidates
 
   // ---- stage 8..11: first minimum, block minima for m2

@@ -19,9 +19,12 @@ elas_verilate(elas_verif_common_tests TOP popcount PREFIX Vpopcount80
 elas_verilate(elas_verif_common_tests TOP popcount PREFIX Vpopcount24
   SOURCES ${C}/popcount.sv ARGS -GWidth=24 -GAddLevels=1 -GUserWidth=16)
 elas_verilate(elas_verif_common_tests TOP popcount_array PREFIX Vpopcount_array80
-  SOURCES ${C}/dsp_add48.sv ${C}/simd_add.sv ${C}/popcount_array.sv ARGS -GLanes=5 -GWidth=80 -GUserWidth=16)
+  SOURCES ${C}/dsp_alu48.sv ${C}/simd_add.sv ${C}/xor_full_adder.sv ${C}/popcount_array.sv ARGS -GLanes=5 -GWidth=80 -GUserWidth=16)
 elas_verilate(elas_verif_common_tests TOP popcount_array PREFIX Vpopcount_array24
-  SOURCES ${C}/dsp_add48.sv ${C}/simd_add.sv ${C}/popcount_array.sv ARGS -GLanes=7 -GWidth=24 -GUserWidth=16)
+  SOURCES ${C}/dsp_alu48.sv ${C}/simd_add.sv ${C}/xor_full_adder.sv ${C}/popcount_array.sv ARGS -GLanes=7 -GWidth=24 -GUserWidth=16)
+elas_verilate(elas_verif_common_tests TOP popcount_array PREFIX Vpopcount_array24x
+  SOURCES ${C}/dsp_alu48.sv ${C}/simd_add.sv ${C}/xor_full_adder.sv ${C}/popcount_array.sv
+  ARGS -GLanes=7 -GWidth=24 -GUserWidth=16 -GDspXor=1'b1)
 elas_verilate(elas_verif_common_tests TOP tb_second_min PREFIX Vsecond_min
   SOURCES ${C}/min_tree.sv ${C}/second_min.sv ${CMAKE_CURRENT_SOURCE_DIR}/tb_second_min.sv)
 elas_verilate(elas_verif_common_tests TOP min_tree PREFIX Vmin_tree100

@@ -15,6 +15,7 @@
 #include "Vpopcount24.h"
 #include "Vpopcount80.h"
 #include "Vpopcount_array24.h"
+#include "Vpopcount_array24x.h"
 #include "Vpopcount_array80.h"
 #include "Vsecond_min.h"
 #include "Vskid.h"
@@ -165,8 +166,8 @@ TEST_CASE("popcount: 24 bits (AddLevels 1), latency 3, counts exact", "[common][
 
 namespace {
 
-// Every lane gets its own random vector (all ones, all zeros, sparse, dense)
-// each cycle; the counts must come out per lane, Latency enabled cycles
+// Every lane gets its own random pair (all bits differ, none, few, random)
+// each cycle; the Hamming distances the counts must come out per lane, Latency enabled cycles
 // later, with the side band, under random stalls.
 template <class M>
 void popcount_array_test(int lanes, int width, int latency) {
@@ -183,13 +184,25 @@ void popcount_array_test(int lanes, int width, int latency) {
       for (int b0 = 0; b0 < width; b0 += 64) {
         const int n = std::min(64, width - b0);
         const int kind = static_cast<int>(rng() % 5);
-        std::uint64_t w = kind == 0 ? ~0ull : kind == 1 ? 0ull : kind == 2 ? rng() & rng() & rng() : rng() | rng();
-        if (n < 64) w &= (1ull << n) - 1;
-        count += __builtin_popcountll(w);
-        if constexpr (sizeof(m.bits_i) <= 8) {
-          m.bits_i = (m.bits_i & ~(((1ull << n) - 1) << (l * width + b0))) | (w << (l * width + b0));
+        std::uint64_t a = rng(), b;
+        switch (kind) {
+          case 0: b = ~a; break;                 // all bits differ
+          case 1: b = a; break;                  // none differ
+          case 2: b = a ^ (rng() & rng() & rng()); break;
+          default: b = rng(); break;
+        }
+        if (n < 64) {
+          a &= (1ull << n) - 1;
+          b &= (1ull << n) - 1;
+        }
+        count += __builtin_popcountll(a ^ b);
+        if constexpr (sizeof(m.a_i) <= 8) {
+          const std::uint64_t keep = ~(((1ull << n) - 1) << (l * width + b0));
+          m.a_i = (m.a_i & keep) | (a << (l * width + b0));
+          m.b_i = (m.b_i & keep) | (b << (l * width + b0));
         } else {
-          set_bits(m.bits_i, l * width + b0, n, w);
+          set_bits(m.a_i, l * width + b0, n, a);
+          set_bits(m.b_i, l * width + b0, n, b);
         }
       }
       counts.push_back(count);
@@ -231,6 +244,10 @@ TEST_CASE("popcount_array: 5 lanes x 80 bits in DSP SIMD fields, latency 6, coun
 
 TEST_CASE("popcount_array: 7 lanes x 24 bits, latency 4, counts exact per lane", "[common][popcount]") {
   popcount_array_test<Vpopcount_array24>(7, 24, 4);
+}
+
+TEST_CASE("popcount_array DspXor: 7 lanes x 24 bits, XOR in DSP logic units, latency 6", "[common][popcount]") {
+  popcount_array_test<Vpopcount_array24x>(7, 24, 6);
 }
 
 TEST_CASE("min_tree: 100 lanes, 3 levels per stage: min, first argmin, valid, tap", "[common][min_tree]") {

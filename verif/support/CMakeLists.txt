@@ -6,7 +6,7 @@ set(S ${ELAS_RTL_DIR}/support)
 set(ELAS_SUPPORT_RTL
   ${C}/axis_skid_buffer.sv ${C}/axil_slave.sv ${C}/line_buffer.sv ${C}/window_regs.sv ${C}/census.sv
   ${C}/popcount.sv ${C}/min_tree.sv ${C}/second_min.sv
-  ${C}/dsp_add48.sv ${C}/simd_add.sv ${C}/popcount_array.sv ${S}/support_matcher.sv ${S}/consistency_window.sv ${S}/redundancy_check.sv ${S}/record_packer.sv
+  ${C}/dsp_alu48.sv ${C}/simd_add.sv ${C}/xor_full_adder.sv ${C}/popcount_array.sv ${S}/support_matcher.sv ${S}/consistency_window.sv ${S}/redundancy_check.sv ${S}/record_packer.sv
   ${S}/elas_support.sv)
 
 add_library(elas_vsupport STATIC ${CMAKE_CURRENT_SOURCE_DIR}/support_models.cpp)

@@ -1,19 +1,23 @@
-// dsp_add48: registered 48-bit addition sum_o = a_i + b_i (mod 2^48) in one
-// DSP48E1 slice (ALU only, no multiplier), used as a SIMD adder: callers pack
-// several independent fields with enough headroom that no carry crosses a
-// field boundary (popcount_array). The ALU computes X + Y with X = A:B and
-// Y = C (OPMODE 000_11_11, ALUMODE 0000); only the P register is used, or
-// also the A, B and C input registers with InReg = 1.
+// dsp_alu48: registered 48-bit operation of one DSP48E1 slice's ALU (no
+// multiplier): Xor = 0: sum_o = a_i + b_i (mod 2^48), used as a SIMD adder —
+// callers pack several independent fields with enough headroom that no
+// carry crosses a field boundary (simd_add); Xor = 1: sum_o = a_i ^ b_i, the
+// logic unit. X = A:B, Y = C, Z = 0 (OPMODE 000_11_11, ALUMODE 0000) for
+// the sum; X = A:B, Y = 0, Z = C (OPMODE 011_00_11, ALUMODE 0100) for the
+// XOR. Only the P register is used, or also the A, B and C input registers
+// with InReg = 1.
 //
 // Parameters: InReg — 1: inputs registered inside the slice (latency 2),
-//             0: inputs straight into the ALU (latency 1).
+//             0: inputs straight into the ALU (latency 1);
+//             Xor — 0: add, 1: bitwise XOR.
 // Ports:      en_i — clock enable of every register used; a_i, b_i; sum_o.
 // Synthesis (SYNTHESIS defined, Yosys and Vivado) instantiates DSP48E1;
 // simulation uses the behavioural model below, which
 // scripts/check-dsp-equiv.sh proves equivalent to the vendor cell model.
 // No reset (pure datapath).
-module dsp_add48 #(
-  parameter bit InReg = 1'b0
+module dsp_alu48 #(
+  parameter bit InReg = 1'b0,
+  parameter bit Xor   = 1'b0
 ) (
   input  logic        clk_i,
   input  logic        en_i,
@@ -32,7 +36,7 @@ module dsp_add48 #(
   ) u_dsp (
     .CLK(clk_i),
     .A(a_i[47:18]), .B(a_i[17:0]), .C(b_i), .D(25'd0),
-    .OPMODE(7'b0001111), .ALUMODE(4'b0000), .INMODE(5'b00000),
+    .OPMODE(Xor ? 7'b0110011 : 7'b0001111), .ALUMODE(Xor ? 4'b0100 : 4'b0000), .INMODE(5'b00000),
     .CARRYINSEL(3'b000), .CARRYIN(1'b0),
     .CEA1(1'b0), .CEA2(en_i), .CEB1(1'b0), .CEB2(en_i), .CEC(en_i), .CEP(en_i),
     .CEAD(1'b0), .CED(1'b0), .CEM(1'b0), .CEALUMODE(1'b0), .CECTRL(1'b0),
@@ -58,7 +62,7 @@ module dsp_add48 #(
     assign b_q = b_i;
   end
   always_ff @(posedge clk_i) begin
-    if (en_i) p_q <= a_q + b_q;
+    if (en_i) p_q <= Xor ? a_q ^ b_q : a_q + b_q;
   end
   assign sum_o = p_q;
 `endif

@@ -1,0 +1,57 @@
+#!/usr/bin/env bash
+# Proves that the vendor-primitive branches of the RTL (`ifdef SYNTHESIS:
+# what Yosys and Vivado build) equal the behavioural models that Verilator
+# simulates, using Yosys's own simulation models of DSP48E1 and LUT6:
+#   rtl/common/dsp_alu48.sv, add and XOR, InReg 0 and 1: SAT proof over 6 clock cycles from
+#     equal (zero) state with free inputs every cycle; both are pipelines of
+#     at most 2 registers, so their state is a function of the last 2 inputs
+#     and 6 cycles cover every behaviour;
+#   rtl/common/xor_full_adder.sv (combinational): SAT proof for all inputs;
+#   rtl/common/popcount_array.sv, whose level A is instantiated LUT6 pairs in
+#     synthesis and vector expressions in simulation: 3 lanes of 80 and of
+#     24 bits (every field packing case: fields straddle DSP slices), SAT
+#     over latency + 2 cycles.
+# Yosys defines SYNTHESIS by default: -nosynthesis reads the behavioural one.
+# Usage: scripts/check-primitives-equiv.sh [--quick]   (exit 0 = all equivalent)
+#   --quick skips the 80-bit popcount_array proof (about 4 minutes; run by
+#   `make check-primitives`); ctest runs the quick set.
+set -euo pipefail
+root=$(cd "$(dirname "$0")/.." && pwd)
+cells=${YOSYS_DATDIR:-/usr/share/yosys}/xilinx/cells_sim.v
+[[ -f "$cells" ]] || { echo "check-primitives-equiv: $cells not found"; exit 1; }
+
+check() {  # module, files, steps, [chparam args], label
+  local top=$1 file=$2 steps=$3 params=$4 label=$5
+  local log
+  log=$(mktemp)
+  if yosys -q -l "$log" -p "
+      read_verilog -sv -nosynthesis $file;
+      hierarchy -check -top $top $params; proc; flatten; opt_clean; rename $top gold;
+      design -stash gold_design;
+      read_verilog -sv -D SYNTHESIS $file;
+      read_verilog -D NO_ICE40_DEFAULT_ASSIGNMENTS $cells;
+      hierarchy -check -top $top $params;
+      proc; flatten; opt_clean; select -assert-none t:DSP48E1 t:LUT6; rename $top gate;
+      design -copy-from gold_design -as gold gold;
+      miter -equiv -flatten -make_assert gold gate miter;
+      hierarchy -top miter; flatten; opt -fast;
+      sat -verify -prove-asserts -set-init-zero -seq $steps -show-inputs miter" >/dev/null 2>&1; then
+    echo "check-primitives-equiv: $label: vendor primitive == behavioural model"
+    rm -f "$log"
+  else
+    echo "check-primitives-equiv: $label: NOT equivalent or check failed, log: $log"
+    exit 1
+  fi
+}
+
+check dsp_alu48 "$root/rtl/common/dsp_alu48.sv" 6 "-chparam InReg 0" "dsp_alu48 InReg=0 (6 cycles)"
+check dsp_alu48 "$root/rtl/common/dsp_alu48.sv" 6 "-chparam InReg 1" "dsp_alu48 InReg=1 (6 cycles)"
+check dsp_alu48 "$root/rtl/common/dsp_alu48.sv" 6 "-chparam InReg 0 -chparam Xor 1" "dsp_alu48 XOR InReg=0 (6 cycles)"
+check dsp_alu48 "$root/rtl/common/dsp_alu48.sv" 6 "-chparam InReg 1 -chparam Xor 1" "dsp_alu48 XOR InReg=1 (6 cycles)"
+check xor_full_adder "$root/rtl/common/xor_full_adder.sv" 1 "" "xor_full_adder (all 64 inputs)"
+c=$root/rtl/common
+pa="$c/dsp_alu48.sv $c/simd_add.sv $c/xor_full_adder.sv $c/popcount_array.sv"
+check popcount_array "$pa" 6 "-chparam Lanes 3 -chparam Width 24 -chparam UserWidth 1" "popcount_array 3 x 24 bits (6 cycles)"
+check popcount_array "$pa" 8 "-chparam Lanes 3 -chparam Width 24 -chparam UserWidth 1 -chparam DspXor 1" "popcount_array DspXor 3 x 24 bits (8 cycles)"
+[[ "${1:-}" == --quick ]] && exit 0
+check popcount_array "$pa" 8 "-chparam Lanes 3 -chparam Width 80 -chparam UserWidth 1" "popcount_array 3 x 80 bits (8 cycles)"
