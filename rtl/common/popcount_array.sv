@@ -124,14 +124,15 @@ module popcount_array #(
       assign uin = g_st[st-1].u_q;
     end
 
-    // field l * NOut + i = value i + value i + NOut of lane l
-    always_comb begin
-      opa = '0;
-      opb = '0;
-      for (int l = 0; l < Lanes; l++) begin
-        for (int i = 0; i < NOut; i++) begin
-          opa[(l*NOut + i)*WOut +: WOut] = WOut'(vin[(l*NIn + i)*WIn +: WIn]);
-          if (i + NOut < NIn) opb[(l*NOut + i)*WOut +: WOut] = WOut'(vin[(l*NIn + i + NOut)*WIn +: WIn]);
+    // field l * NOut + i = value i + value i + NOut of lane l (static
+    // wiring: see simd_add)
+    for (genvar l = 0; l < Lanes; l++) begin : g_lane
+      for (genvar i = 0; i < NOut; i++) begin : g_field
+        assign opa[(l*NOut + i)*WOut +: WOut] = WOut'(vin[(l*NIn + i)*WIn +: WIn]);
+        if (i + NOut < NIn) begin : g_pair
+          assign opb[(l*NOut + i)*WOut +: WOut] = WOut'(vin[(l*NIn + i + NOut)*WIn +: WIn]);
+        end else begin : g_odd
+          assign opb[(l*NOut + i)*WOut +: WOut] = '0;
         end
       end
     end

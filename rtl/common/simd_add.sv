@@ -22,23 +22,29 @@ module simd_add #(
   localparam int unsigned F    = 48 / Width;             // fields per slice
   localparam int unsigned NDsp = (Fields + F - 1) / F;
 
-  logic [NDsp*48-1:0] opa, opb, sum;
-  always_comb begin
-    opa = '0;
-    opb = '0;
-    for (int f = 0; f < Fields; f++) begin
-      opa[(f / F)*48 + (f % F)*Width +: Width] = a_i[f*Width +: Width];
-      opb[(f / F)*48 + (f % F)*Width +: Width] = b_i[f*Width +: Width];
-    end
-  end
+  localparam int unsigned Pad  = 48 - F * Width;          // unused top bits per slice
 
-  for (genvar k = 0; k < NDsp; k++) begin : g_dsp
+  // Static wiring (generate, not loops in always_comb: Verilator does not
+  // unroll loops over more than 64 fields and would then simulate every
+  // part-select bit by bit).
+  logic [NDsp*48-1:0] opa, opb, sum;
+  for (genvar k = 0; k < NDsp; k++) begin : g_slice
+    for (genvar j = 0; j < F; j++) begin : g_field
+      if (k * F + j < Fields) begin : g_used
+        assign opa[k*48 + j*Width +: Width] = a_i[(k*F + j)*Width +: Width];
+        assign opb[k*48 + j*Width +: Width] = b_i[(k*F + j)*Width +: Width];
+        assign sum_o[(k*F + j)*Width +: Width] = sum[k*48 + j*Width +: Width];
+      end else begin : g_empty
+        assign opa[k*48 + j*Width +: Width] = '0;
+        assign opb[k*48 + j*Width +: Width] = '0;
+      end
+    end
+    if (Pad > 0) begin : g_pad
+      assign opa[k*48 + F*Width +: Pad] = '0;
+      assign opb[k*48 + F*Width +: Pad] = '0;
+    end
     dsp_alu48 #(.InReg(InReg)) u_add (
       .clk_i, .en_i, .a_i(opa[k*48 +: 48]), .b_i(opb[k*48 +: 48]), .sum_o(sum[k*48 +: 48]));
-  end
-
-  always_comb begin
-    for (int f = 0; f < Fields; f++) sum_o[f*Width +: Width] = sum[(f / F)*48 + (f % F)*Width +: Width];
   end
 
   logic [NDsp*48-1:0] sum_unused;  // padding between and after the fields
