@@ -13,7 +13,7 @@
 // Ports:      en_i — clock enable of every register used; a_i, b_i; sum_o.
 // Synthesis (SYNTHESIS defined, Yosys and Vivado) instantiates DSP48E1;
 // simulation uses the behavioural model below, which
-// scripts/check-dsp-equiv.sh proves equivalent to the vendor cell model.
+// scripts/check-primitives-equiv.sh proves equivalent to the vendor cell model.
 // No reset (pure datapath).
 module dsp_alu48 #(
   parameter bit InReg = 1'b0,

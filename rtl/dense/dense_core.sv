@@ -9,7 +9,7 @@
 //
 // Stages of centre p (k = steps after stage 0):
 //   3        census of L and R (line_buffer, window_regs, census)
-//   3..Sh    XOR with the D delayed right descriptors, popcount (Lp steps)
+//   3..Sh    XOR with the D delayed right descriptors, popcount_array (Lp steps)
 //   Sh-1     grid mask read, prior (delayed through block RAM), dmax
 //   Se=Sh+1  penalised cost per lane (dense_cost)
 //   Se..St   argmin, ties to the smallest d (min_tree, Lt steps)
