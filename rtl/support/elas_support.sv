@@ -213,7 +213,7 @@ module elas_support #(
 
   // Frame configuration, latched at START (derived values precomputed).
   logic [XW-1:0]    f_w, f_wm1, f_w_rs, f_h, f_xint_max, f_xgrow, f_xcand;
-  logic [YW-1:0]    f_hend, f_hlast, f_live_y, f_yint_max;
+  logic [YW-1:0]    f_hlast, f_live_y, f_yint_max;
   logic             f_dn_ok;
   logic [1:0]       f_excl;
   logic [7:0]       f_ratio, f_ithr, f_minsup, f_rthr;
@@ -252,7 +252,6 @@ module elas_support #(
       f_xint_max <= XW'(width_q - 16'd1 - 16'(Rs));
       f_xgrow    <= XW'(16'(Rs) + disp_num_q);
       f_xcand    <= XW'(16'(Rs) + min_cand_q - 16'd1);
-      f_hend     <= YW'(16'(YOff) + height_q);
       f_hlast    <= YW'(16'(YOff) + height_q - 16'd1);
       f_live_y   <= YW'(16'(YOff) + height_q + 16'(Q + Rs));
       f_yint_max <= YW'(16'(YOff) + height_q - 16'd1 - 16'(Rs));
@@ -281,7 +280,7 @@ module elas_support #(
   logic [XW-1:0] hx_q;
   logic [YW-1:0] hy_q;
   logic          short_q, drop_q;
-  logic          in_rows_q;      // hy_q < f_hend, kept as a flag: off the adv path
+  logic          in_rows_q;      // hy_q <= f_hlast, kept as a flag: off the adv path
   logic          need_px, px_from_in, px_ok, head_last_px;
 
   assign need_px      = state_q == S_RUN && in_rows_q;
@@ -466,7 +465,7 @@ module elas_support #(
 
 `ifndef SYNTHESIS
   a_in_rows : assert property (@(posedge clk_i) disable iff (!rst_ni)
-    state_q == S_RUN |-> in_rows_q == (hy_q < f_hend));
+    state_q == S_RUN |-> in_rows_q == (hy_q <= f_hlast));
   a_pix_never_lost : assert property (@(posedge clk_i) disable iff (!rst_ni)
     pix_pop |-> pix_valid || !px_from_in || drop_q);
   a_out_accepts : assert property (@(posedge clk_i) disable iff (!rst_ni)

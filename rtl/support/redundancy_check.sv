@@ -41,6 +41,11 @@ module redundancy_check #(
   localparam int unsigned EW = 9;   // {kept, d}
   localparam int unsigned AW = $clog2(MaxWidth);
 
+  // |v - d| <= REDUN_THRESH as lo <= v <= hi (lo[8]: d - thresh < 0)
+  function automatic logic in_band(input logic [7:0] v, input logic [8:0] lo, input logic [8:0] hi);
+    in_band = (lo[8] || v >= lo[7:0]) && 9'(v) <= hi;
+  endfunction
+
   // ---- stage 0: the point and its band d -+ REDUN_THRESH, registered so
   // that no compare starts from an adder in the same cycle.
   logic                 p_valid_q;
@@ -89,7 +94,7 @@ module redundancy_check #(
     for (int j = 1; j <= R; j++) begin
       logic [7:0] dj;
       dj = (j == 1) ? c_d_q : hs_q[(j-2)*EW +: 8];
-      near_d[j-1] = use_q[j-1] && p_x_q >= XW'(j) && (p_lo_q[8] || dj >= p_lo_q[7:0]) && 9'(dj) <= p_hi_q;
+      near_d[j-1] = use_q[j-1] && p_x_q >= XW'(j) && in_band(dj, p_lo_q, p_hi_q);
     end
   end
 
@@ -113,8 +118,7 @@ module redundancy_check #(
       logic [EW-1:0] v;
       v = col[(R-j)*EW +: EW];
       if (near_q[j-1] && hs_q[(j-1)*EW + 8]) hit = 1'b1;
-      if (use_q[j-1] && v[8] && y_q >= YW'(YOff + j) &&
-          (lo_q[8] || v[7:0] >= lo_q[7:0]) && 9'(v[7:0]) <= hi_q) hit = 1'b1;
+      if (use_q[j-1] && v[8] && y_q >= YW'(YOff + j) && in_band(v[7:0], lo_q, hi_q)) hit = 1'b1;
     end
     k_now = {c_valid_q && !hit, c_d_q};
   end
