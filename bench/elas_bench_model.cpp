@@ -8,6 +8,12 @@
 //                                          time, median of --repeat runs) on
 //                                          the pair's F4 points, with the
 //                                          estimated Cortex-A9 time
+//   elas-bench-model --host-only --callgrind ...
+//                                          under valgrind --tool=callgrind: one
+//                                          more run after the timed ones with a
+//                                          callgrind dump per stage (the
+//                                          instruction counts of
+//                                          bench/host_callgrind.sh)
 //   elas-bench-model --sequence 50 [--synth 1242x375]
 //                                          H1..H4 per frame over synthetic
 //                                          frames (seeds 1..N): median, p99, max
@@ -24,6 +30,15 @@
 #include <nlohmann/json.hpp>
 #include <sstream>
 #include <thread>
+
+#if __has_include(<valgrind/callgrind.h>)
+#include <valgrind/callgrind.h>
+#define ELAS_CALLGRIND_DUMP(name) CALLGRIND_DUMP_STATS_AT(name)
+#define ELAS_CALLGRIND_ZERO() CALLGRIND_ZERO_STATS
+#else  // no valgrind headers: --callgrind cannot mark the stages
+#define ELAS_CALLGRIND_DUMP(name) ((void)(name))
+#define ELAS_CALLGRIND_ZERO() ((void)0)
+#endif
 
 #include "elas/delaunay.hpp"
 #include "elas/pipeline.hpp"
@@ -87,11 +102,16 @@ struct HostRun {
 };
 
 // H1..H4 exactly as run_pipeline calls them, one thread, each stage timed.
-HostRun run_host(HostInput& h, const elas::PipelineParams& p, std::vector<elas::Triangle>& tris) {
+// callgrind: a callgrind dump after each stage (named after it), the
+// counters zeroed before H1.
+HostRun run_host(HostInput& h, const elas::PipelineParams& p, std::vector<elas::Triangle>& tris,
+                 bool callgrind = false) {
   HostRun run;
+  if (callgrind) ELAS_CALLGRIND_ZERO();
   double t0 = thread_cpu_ms();
   const auto lap = [&](int k) {
     const double t1 = thread_cpu_ms();
+    if (callgrind) ELAS_CALLGRIND_DUMP(kHostStages[k]);
     run.ms[k] = t1 - t0;
     t0 = t1;
   };
@@ -171,7 +191,7 @@ int main(int argc, char** argv) {
   unsigned seed = 3;
   double scale = 0.5;
   int disparities = 128, repeat = 0, sequence = 0;
-  bool grid_only = false, as_json = false, host_only = false;
+  bool grid_only = false, as_json = false, host_only = false, callgrind = false;
   elas::PipelineParams base;
   app.add_option("--left", left)->capture_default_str();
   app.add_option("--right", right)->capture_default_str();
@@ -185,6 +205,8 @@ int main(int argc, char** argv) {
   app.add_flag("--grid-only", grid_only);
   app.add_flag("--host-only", host_only, "time H1..H4 alone, one thread, with the Cortex-A9 estimate");
   app.add_option("--sequence", sequence, "time H1..H4 per frame over N synthetic frames (seeds 1..N)");
+  app.add_flag("--callgrind", callgrind,
+               "--host-only under callgrind: one more run with a callgrind dump per stage (bench/host_callgrind.sh)");
   app.add_option("--dump-used", dump_used, "--host-only: write the H2 points ('x y d' per line) for elas-bench-delaunay");
   app.add_flag("--json", as_json);
   CLI11_PARSE(app, argc, argv);
@@ -245,6 +267,10 @@ int main(int argc, char** argv) {
       fmt::print("{}x{}, D = {}, {} F4 points; H1..H4 one thread, thread CPU time, median of {} runs\n", l.width,
                  l.height, disparities, hi.kept.size(), rep);
       print_host_table(median_host(hi, base, rep), out);
+      if (callgrind) {  // steady state: the scratch buffers have grown in the runs above
+        std::vector<elas::Triangle> tris;
+        run_host(hi, base, tris, true);
+      }
       if (!dump_used.empty()) {
         std::ofstream f(dump_used);
         for (const auto& q : elas::subsample(hi.kept, base.host, hi.width, hi.height)) f << q.x << ' ' << q.y << ' ' << q.d << '\n';
