@@ -1,22 +1,29 @@
-// H3 — exact incremental Delaunay triangulation (docs/delaunay.md).
+// H3 — exact Delaunay triangulation by divide and conquer (docs/delaunay.md).
 //
-// 1. Points are keyed (y, x, index) and sorted (an O(n) check on raster
-//    input); equal (x, y) are adjacent then and all but the first dropped.
-// 2. The strictly convex hull (monotone chain over the row extremes) is
-//    triangulated as a fan and made Delaunay by Lawson flips.
-// 3. Every other point is inside that hull or on its boundary. The points
-//    are inserted in deterministic biased-randomized rounds swept down the
-//    frame together (coarse rounds leading), each located by a visibility
-//    walk from a triangle of a recently inserted vertex nearby, split in
-//    (1 -> 3, or 2 -> 4 / 1 -> 2 on an edge) and the triangulation restored
-//    by Lawson flips.
-// Hull first: no point is ever inserted outside the triangulation. Rounds:
-// no point is inserted next to the long thin fans that plain raster order
-// leaves below the current row (6-15 flips per point instead of 1.5-3).
+// 1. The points are checked and, unless already in raster order (y, then
+//    x: the F4 records), sorted; equal (x, y) are then adjacent and all but
+//    the first dropped.
+// 2. The bounding box is cut into square cells of about kPointsPerCell
+//    points; the cells are ranked as the leaves of a k-d tree over them
+//    (each node split across its longer side at the middle cell) and the
+//    points placed cell by cell in that order by a counting sort, within a
+//    cell row by row and right to left in a row. Every node of the tree is
+//    then a contiguous run of points.
+// 3. Inside a cell the run is halved recursively (down to 2 or 3 points)
+//    and the halves, separated in the (y, -x) order, merged; up the tree
+//    each node merges its two children across the node's split line. A
+//    merge is Guibas and Stolfi's: the lower common tangent, then the
+//    "rising bubble" that adds the cross edges one by one and deletes the
+//    edges of either half whose circle a new cross edge's circle condemns.
+//    Every piece keeps the hull edge out of its extreme vertex in each of
+//    the orders (x, y) and (y, -x), first and last, so that a merge across
+//    either axis starts from the right vertices.
+// Exact integer predicates throughout (32-bit products, 64-bit sums: the
+// bounds are in docs/delaunay.md). The result depends on the point set
+// only, so it is deterministic and independent of the input order.
 #include "elas/delaunay.hpp"
 
 #include <algorithm>
-#include <cstdlib>
 #include <stdexcept>
 #include <string>
 
@@ -24,15 +31,427 @@ namespace elas {
 
 namespace {
 
-struct Pt {
-  std::int32_t x, y;
+// Coordinates of a vertex, 0..kDelaunayMaxCoord < 2^14.
+struct XY {
+  std::int16_t x, y;
 };
 
-inline std::int64_t orient(const Pt& a, const Pt& b, const Pt& c) {
+// cross(b - a, c - a). Every difference is below 2^14 in magnitude, each
+// product below 2^28, the result below 2^29: exact in 32 bits.
+inline std::int32_t orient(XY a, XY b, XY c) { return (b.x - a.x) * (c.y - a.y) - (b.y - a.y) * (c.x - a.x); }
+
+// The lifted 3x3 determinant, translated to d: the lifts (< 2^29) and the
+// 2x2 minors (< 2^29) in 32 bits, the three products and their sum
+// (< 3 * 2^58) in 64 bits. Positive iff d lies strictly inside the circle
+// through a, b, c when orient(a, b, c) > 0.
+inline std::int64_t in_circle(XY a, XY b, XY c, XY d) {
+  const std::int32_t adx = a.x - d.x, ady = a.y - d.y;
+  const std::int32_t bdx = b.x - d.x, bdy = b.y - d.y;
+  const std::int32_t cdx = c.x - d.x, cdy = c.y - d.y;
+  const std::int32_t al = adx * adx + ady * ady, bl = bdx * bdx + bdy * bdy, cl = cdx * cdx + cdy * cdy;
+  return static_cast<std::int64_t>(al) * (bdx * cdy - cdx * bdy) + static_cast<std::int64_t>(bl) * (cdx * ady - adx * cdy) +
+         static_cast<std::int64_t>(cl) * (adx * bdy - bdx * ady);
+}
+
+// A point relative to a merge step's base edge from o to d: p - o, its
+// lift |p - o|^2 and c = cross(d - o, p - o) (each below 2^29 in magnitude).
+struct Rel {
+  std::int32_t x, y, z, c;
+  // A candidate for the next cross edge must lie strictly right of o -> d... as
+  // seen from the base running from R to L: orient(p, d, o) > 0, i.e. c < 0.
+  bool valid() const { return c < 0; }
+};
+
+class RelativeTo {
+ public:
+  RelativeTo(XY o, XY d) : o_(o), bx_(d.x - o.x), by_(d.y - o.y), bz_(bx_ * bx_ + by_ * by_) {}
+  Rel operator()(XY p) const {
+    const std::int32_t x = p.x - o_.x, y = p.y - o_.y;
+    return {x, y, x * x + y * y, bx_ * y - by_ * x};
+  }
+  XY absolute(const Rel& r) const {
+    return {static_cast<std::int16_t>(o_.x + r.x), static_cast<std::int16_t>(o_.y + r.y)};
+  }
+  // in_circle(d, o, p, q): the lifted determinant of (d, p, q) relative to
+  // o, |B|^2 cross(P, Q) - |P|^2 cross(B, Q) + |Q|^2 cross(B, P) with B = d - o,
+  // P = p - o, Q = q - o (in_circle is invariant under translation and
+  // alternating, so in_circle(d, o, p, q) = det[B; P; Q] lifted). Each product
+  // below 2^58: exact in 64 bits. The same with (p, q) = (l, r) is
+  // in_circle(l, d, o, r).
+  std::int64_t in_circle(const Rel& p, const Rel& q) const {
+    return static_cast<std::int64_t>(bz_) * (p.x * q.y - p.y * q.x) - static_cast<std::int64_t>(p.z) * q.c +
+           static_cast<std::int64_t>(q.z) * p.c;
+  }
+
+ private:
+  XY o_;
+  std::int32_t bx_, by_, bz_;
+};
+
+// The two orders a merge separates by, as integer keys: (x, y) across a
+// vertical line, (y, -x) across a horizontal one (the (x, y) order of the
+// frame turned by -90 degrees, a rotation, so every orientation stays).
+inline std::int32_t x_key(XY a) { return a.x << 15 | a.y; }
+inline std::int32_t y_key(XY a) { return a.y << 15 | (kDelaunayMaxCoord - a.x); }
+
+// A piece's extreme vertices: first and last in each order.
+enum Extreme { kXMin, kXMax, kYMin, kYMax };
+inline std::int32_t key_of(int k, XY a) { return k <= kXMax ? x_key(a) : y_key(a); }
+
+// Half-edge e runs from org to the org of its twin e ^ 1; onext / oprev
+// link the half-edges out of the same vertex counter-clockwise / clockwise,
+// and the left face of e lies between e and onext(e). org is the caller's
+// index of the vertex (-1 once the edge is deleted; oprev then links the
+// free list, onext keeps a valid index); at: its coordinates.
+struct HalfEdge {
+  int org, onext, oprev;
+  XY at;
+};
+
+// A triangulated set of points: n = 0 (empty), 1 (placed point v, no
+// edges) or more; e[k]: the counter-clockwise hull edge (the one with the
+// outer face on its right) out of extreme vertex k.
+struct Piece {
+  int n = 0, v = -1;
+  int e[4] = {-1, -1, -1, -1};
+};
+
+// Points per cell of the first level (step 2). kitti20k / lattice5 (instructions per point):
+constexpr int kPointsPerCell = 8;
+
+// Buffers kept from call to call (one set per thread): no allocation or
+// page faults per frame once they have grown.
+struct Workspace {
+  std::vector<std::uint64_t> key;
+  std::vector<XY> p, q;
+  std::vector<int> orig, id, at, rank, start, next, col_cell, row_cell;
+  std::vector<HalfEdge> h;
+  std::vector<char> outer;
+};
+
+class Triangulator {
+ public:
+  // q, id: the placed points' coordinates and caller's indices.
+  Triangulator(Workspace& ws, int n) : q_(ws.q.data()), id_(ws.id.data()) {
+    // At most 3n - 6 edges are alive at any time, and a slot is only taken
+    // fresh when no deleted one is free.
+    ws.h.resize(6 * static_cast<std::size_t>(n) + 8);
+    h_ = ws.h.data();
+  }
+
+  int org(int e) const { return h_[e].org; }
+  int onext(int e) const { return h_[e].onext; }
+  int lnext(int e) const { return h_[e ^ 1].oprev; }  // the next edge of the left face
+  XY at(int e) const { return h_[e].at; }
+  int slots() const { return used_; }
+  long long incircle_tests() const { return incircle_tests_; }
+  long long deleted() const { return deleted_; }
+
+  // Placed points [lo, hi), in the (y, -x) order: halved down to 2 or 3
+  // points, the halves merged across a horizontal line.
+  Piece run(int lo, int hi) {
+    const int n = hi - lo;
+    if (n <= 1) {
+      Piece s;
+      s.n = n;
+      s.v = lo;
+      return s;
+    }
+    if (n <= 3) return base(lo, n);
+    const int mid = lo + n / 2;
+    const Piece top = run(lo, mid);
+    const Piece bottom = run(mid, hi);
+    return merge(top, bottom, false);
+  }
+
+  // L before R in the (x, y) order (vertical = true) or the (y, -x) order.
+  Piece merge(const Piece& L, const Piece& R, bool vertical) {
+    if (L.n == 0) return R;
+    if (R.n == 0) return L;
+    const int lmax = vertical ? kXMax : kYMax, rmin = vertical ? kXMin : kYMin;
+    const int pmin = vertical ? kYMin : kXMin, pmax = vertical ? kYMax : kXMax;  // across the split
+    // The extreme vertices, and which side has the merged piece's extremes
+    // across the split, read before the merge deletes edges (a deleted hull
+    // edge's slot may be reused).
+    int lv[4], rv[4];
+    for (int k = 0; k < 4; ++k) {
+      lv[k] = vertex(L, k);
+      rv[k] = vertex(R, k);
+    }
+    const bool pmin_L = key_of(pmin, coords(L, pmin)) < key_of(pmin, coords(R, pmin));
+    const bool pmax_L = key_of(pmax, coords(R, pmax)) < key_of(pmax, coords(L, pmax));
+
+    int base;
+    if (L.n == 1 && R.n == 1) {
+      base = new_edge(R.v, L.v);
+    } else if (L.n == 1) {
+      const XY x = q_[L.v];
+      int rdi = R.e[rmin];
+      while (right_of(x, rdi)) rdi = h_[rdi ^ 1].onext;  // rprev
+      base = new_edge(-1, L.v, rdi);
+    } else if (R.n == 1) {
+      const XY x = q_[R.v];
+      int ldi = h_[L.e[lmax]].oprev;  // the clockwise hull edge out of L's last vertex
+      while (left_of(x, ldi)) ldi = lnext(ldi);
+      base = new_edge(R.v, -1, -1, ldi);
+    } else {
+      // The lower common tangent.
+      int ldi = h_[L.e[lmax]].oprev, rdi = R.e[rmin];
+      for (;;) {
+        if (left_of(h_[rdi].at, ldi)) {
+          ldi = lnext(ldi);
+        } else if (right_of(h_[ldi].at, rdi)) {
+          rdi = h_[rdi ^ 1].onext;
+        } else {
+          break;
+        }
+      }
+      base = connect(rdi ^ 1, ldi);
+    }
+    const int low = base;  // from R to L
+
+    // The rising bubble: base runs from R to L; the next cross edge ends at
+    // the candidate of L or R whose circle with base is empty. The tests
+    // whose outcome is close to random (which candidates are valid, which
+    // one wins) are computed on both sides and combined without branches;
+    // only the rare deletions branch. All four tests of a step share the
+    // base, so they are evaluated relative to its origin (RelativeTo).
+    XY bo = h_[base].at, bd = h_[base ^ 1].at;
+    for (;;) {
+      const RelativeTo rel(bo, bd);
+      int lcand = h_[base ^ 1].onext, rcand = h_[base].oprev;
+      Rel l1 = rel(h_[lcand ^ 1].at), r1 = rel(h_[rcand ^ 1].at);
+      const bool lvalid = l1.valid(), rvalid = r1.valid();
+      const bool ldel = lvalid & (rel.in_circle(l1, rel(h_[h_[lcand].onext ^ 1].at)) > 0);
+      const bool rdel = rvalid & (rel.in_circle(r1, rel(h_[h_[rcand].oprev ^ 1].at)) > 0);
+      incircle_tests_ += 3;
+      if (ldel) [[unlikely]] lcand = condemn(lcand, rel, l1, true);
+      if (rdel) [[unlikely]] rcand = condemn(rcand, rel, r1, false);
+      if (!(lvalid | rvalid)) break;
+      // in_circle(l1, bd, bo, r1) > 0: r1 inside the circle of l1.
+      const bool take_right = !lvalid | (rvalid & (rel.in_circle(l1, r1) > 0));
+      // Right: the new base runs from r1 to bd; left: from bo to l1.
+      const int a = take_right ? rcand : base ^ 1;
+      const int b = take_right ? base ^ 1 : lcand ^ 1;
+      base = connect(a, b);
+      const XY l1_at = rel.absolute(l1), r1_at = rel.absolute(r1);
+      bo = take_right ? r1_at : bo;
+      bd = take_right ? bd : l1_at;
+    }
+    const int up = base;  // the upper common tangent, from R to L
+
+    // The merged piece's extremes. A hull vertex of L other than the lower
+    // tangent's end keeps its counter-clockwise hull edge, and so does a
+    // hull vertex of R other than the upper tangent's start; at those two
+    // the tangent is the edge.
+    const int lL = h_[low ^ 1].org, uR = h_[up].org;
+    const auto from_L = [&](int k) { return lv[k] == lL ? low ^ 1 : L.e[k]; };
+    const auto from_R = [&](int k) { return rv[k] == uR ? up : R.e[k]; };
+    Piece P;
+    P.n = L.n + R.n;
+    P.e[rmin] = from_L(rmin);
+    P.e[lmax] = from_R(lmax);
+    P.e[pmin] = pmin_L ? from_L(pmin) : from_R(pmin);
+    P.e[pmax] = pmax_L ? from_L(pmax) : from_R(pmax);
+    return P;
+  }
+
+ private:
+  // cand (out of a base end, left: of L, counterclockwise next onext;
+  // right: of R, oprev) has the next candidate in its circle with the base:
+  // deletes it and every following one that fails the same way. Returns the
+  // first that passes, with its point relative to the base in c1.
+  [[gnu::noinline]] int condemn(int cand, const RelativeTo& rel, Rel& c1, bool left) {
+    for (;;) {
+      const int next = left ? h_[cand].onext : h_[cand].oprev;
+      remove(cand);
+      cand = next;
+      c1 = rel(h_[cand ^ 1].at);
+      ++incircle_tests_;
+      if (rel.in_circle(c1, rel(h_[(left ? h_[cand].onext : h_[cand].oprev) ^ 1].at)) <= 0) return cand;
+    }
+  }
+
+  int vertex(const Piece& s, int k) const { return s.n == 1 ? id_[s.v] : h_[s.e[k]].org; }
+  XY coords(const Piece& s, int k) const { return s.n == 1 ? q_[s.v] : h_[s.e[k]].at; }
+  // x strictly left / right of the directed line of e.
+  bool left_of(XY x, int e) const { return orient(x, h_[e].at, h_[e ^ 1].at) > 0; }
+  bool right_of(XY x, int e) const { return orient(x, h_[e ^ 1].at, h_[e].at) > 0; }
+
+  // A free slot pair: a deleted edge's if there is one (no branch).
+  int alloc() {
+    const bool reuse = free_ >= 0;
+    const int e = reuse ? free_ : used_;
+    free_ = reuse ? h_[e].oprev : free_;
+    used_ += reuse ? 0 : 2;
+    return e;
+  }
+
+  // A new edge between placed points a and b (a lone vertex each), or from
+  // org(after_a) (a = -1: inserted after after_a's predecessor, so that it
+  // precedes after_a counter-clockwise) to a placed point b, or from a
+  // placed point a to org(after_b) (b = -1: inserted after after_b).
+  int new_edge(int a, int b, int before = -1, int after_b = -1) {
+    const int e = alloc();
+    if (before >= 0) {  // org(before) -> b
+      const int p = h_[before].oprev;
+      h_[e] = {h_[before].org, before, p, h_[before].at};
+      h_[p].onext = e;
+      h_[before].oprev = e;
+      h_[e ^ 1] = {id_[b], e ^ 1, e ^ 1, q_[b]};
+    } else if (after_b >= 0) {  // a -> org(after_b)
+      h_[e] = {id_[a], e, e, q_[a]};
+      const int n = h_[after_b].onext;
+      h_[e ^ 1] = {h_[after_b].org, n, after_b, h_[after_b].at};
+      h_[after_b].onext = e ^ 1;
+      h_[n].oprev = e ^ 1;
+    } else {
+      h_[e] = {id_[a], e, e, q_[a]};
+      h_[e ^ 1] = {id_[b], e ^ 1, e ^ 1, q_[b]};
+    }
+    return e;
+  }
+
+  // A new edge from dest(a) to org(b), in the left face of a and of b:
+  // Guibas and Stolfi's connect, with each splice an insertion into a ring
+  // (after lnext(a) = oprev(a ^ 1) at dest(a), after b at org(b)).
+  int connect(int a, int b) {
+    const int as = a ^ 1;
+    const int x = h_[as].oprev, bn = h_[b].onext;
+    const int e = alloc();
+    h_[e] = {h_[as].org, as, x, h_[as].at};
+    h_[e ^ 1] = {h_[b].org, bn, b, h_[b].at};
+    h_[x].onext = e;
+    h_[as].oprev = e;
+    h_[b].onext = e ^ 1;
+    h_[bn].oprev = e ^ 1;
+    return e;
+  }
+
+  void remove(int e) {
+    for (const int f : {e, e ^ 1}) {
+      const int p = h_[f].oprev, n = h_[f].onext;
+      h_[p].onext = n;
+      h_[n].oprev = p;
+      h_[f].org = -1;
+    }
+    h_[e].oprev = free_;
+    free_ = e;
+    ++deleted_;
+  }
+
+  // 2 or 3 placed points from lo.
+  Piece base(int lo, int n) {
+    Piece s;
+    s.n = n;
+    int ccw[3];  // the counter-clockwise hull edge out of lo + i
+    const int ab = new_edge(lo, lo + 1);
+    if (n == 2) {
+      ccw[0] = ab;
+      ccw[1] = ab ^ 1;
+    } else {
+      const int bc = new_edge(lo + 1, lo + 2);
+      // Join the rings at b: ab ^ 1 and bc, two edges either way round.
+      h_[ab ^ 1].onext = h_[ab ^ 1].oprev = bc;
+      h_[bc].onext = h_[bc].oprev = ab ^ 1;
+      const std::int32_t o = orient(q_[lo], q_[lo + 1], q_[lo + 2]);
+      if (o == 0) {  // collinear, b between a and c: never an extreme
+        ccw[0] = ab;
+        ccw[1] = -1;
+        ccw[2] = bc ^ 1;
+      } else {
+        const int ca = connect(bc, ab);
+        if (o > 0) {
+          ccw[0] = ab, ccw[1] = bc, ccw[2] = ca;
+        } else {
+          ccw[0] = ca ^ 1, ccw[1] = ab ^ 1, ccw[2] = bc ^ 1;
+        }
+      }
+    }
+    int best[4] = {0, 0, 0, 0};
+    for (int i = 1; i < n; ++i) {
+      const XY v = q_[lo + i];
+      best[kXMin] = x_key(v) < x_key(q_[lo + best[kXMin]]) ? i : best[kXMin];
+      best[kXMax] = x_key(v) > x_key(q_[lo + best[kXMax]]) ? i : best[kXMax];
+      best[kYMin] = y_key(v) < y_key(q_[lo + best[kYMin]]) ? i : best[kYMin];
+      best[kYMax] = y_key(v) > y_key(q_[lo + best[kYMax]]) ? i : best[kYMax];
+    }
+    for (int k = 0; k < 4; ++k) s.e[k] = ccw[best[k]];
+    return s;
+  }
+
+  const XY* q_;
+  const int* id_;
+  HalfEdge* h_;
+  int used_ = 0, free_ = -1;
+  long long incircle_tests_ = 0, deleted_ = 0;
+};
+
+// The k-d tree over the cells [cx0, cx1) x [cy0, cy1), each node split
+// across its longer side at the middle cell: ranks the cells in leaf order
+// (number_cells) or triangulates them in that order (solve).
+class CellTree {
+ public:
+  CellTree(std::vector<int>& rank, const std::vector<int>& start, int gw) : rank_(rank), start_(start), gw_(gw) {}
+
+  void number_cells(int cx0, int cx1, int cy0, int cy1) {
+    if (cx1 - cx0 == 1 && cy1 - cy0 == 1) {
+      rank_[static_cast<std::size_t>(cy0) * gw_ + cx0] = next_++;
+    } else if (cx1 - cx0 >= cy1 - cy0) {
+      const int cm = (cx0 + cx1) / 2;
+      number_cells(cx0, cm, cy0, cy1);
+      number_cells(cm, cx1, cy0, cy1);
+    } else {
+      const int cm = (cy0 + cy1) / 2;
+      number_cells(cx0, cx1, cy0, cm);
+      number_cells(cx0, cx1, cm, cy1);
+    }
+  }
+
+  Piece solve(Triangulator& t, int cx0, int cx1, int cy0, int cy1) {
+    if (cx1 - cx0 == 1 && cy1 - cy0 == 1) {
+      const int r = rank_[static_cast<std::size_t>(cy0) * gw_ + cx0];
+      return t.run(start_[r], start_[r + 1]);
+    }
+    if (cx1 - cx0 >= cy1 - cy0) {
+      const int cm = (cx0 + cx1) / 2;
+      const Piece l = solve(t, cx0, cm, cy0, cy1);
+      const Piece r = solve(t, cm, cx1, cy0, cy1);
+      return t.merge(l, r, true);
+    }
+    const int cm = (cy0 + cy1) / 2;
+    const Piece top = solve(t, cx0, cx1, cy0, cm);
+    const Piece bottom = solve(t, cx0, cx1, cm, cy1);
+    return t.merge(top, bottom, false);
+  }
+
+ private:
+  std::vector<int>& rank_;
+  const std::vector<int>& start_;
+  int gw_, next_ = 0;
+};
+
+// floor((v - lo) / cell) for v in lo..hi: a table instead of a division per point.
+void cell_table(std::vector<int>& t, int lo, int hi, int cell) {
+  t.resize(static_cast<std::size_t>(hi - lo + 1));
+  for (int v = 0, c = 0, r = 0; v <= hi - lo; ++v) {
+    t[v] = c;
+    if (++r == cell) r = 0, ++c;
+  }
+}
+
+[[noreturn]] void bad_point(std::size_t i, const SupportPoint& q) {
+  throw std::invalid_argument("delaunay: point " + std::to_string(i) + " (" + std::to_string(q.x) + ", " +
+                              std::to_string(q.y) + ") outside 0.." + std::to_string(kDelaunayMaxCoord));
+}
+
+}  // namespace
+
+std::int64_t orient2d(const SupportPoint& a, const SupportPoint& b, const SupportPoint& c) {
   return static_cast<std::int64_t>(b.x - a.x) * (c.y - a.y) - static_cast<std::int64_t>(b.y - a.y) * (c.x - a.x);
 }
 
-inline std::int64_t in_circle(const Pt& a, const Pt& b, const Pt& c, const Pt& d) {
+std::int64_t incircle(const SupportPoint& a, const SupportPoint& b, const SupportPoint& c, const SupportPoint& d) {
   const std::int64_t adx = a.x - d.x, ady = a.y - d.y;
   const std::int64_t bdx = b.x - d.x, bdy = b.y - d.y;
   const std::int64_t cdx = c.x - d.x, cdy = c.y - d.y;
@@ -42,437 +461,132 @@ inline std::int64_t in_circle(const Pt& a, const Pt& b, const Pt& c, const Pt& d
   return al * (bdx * cdy - cdx * bdy) + bl * (cdx * ady - adx * cdy) + cl * (adx * bdy - bdx * ady);
 }
 
-// Buffers kept from call to call (one set per thread): on this kind of
-// machine, faulting in a few MB of fresh pages per frame costs as much as
-// the triangulation itself.
-struct Workspace {
-  std::vector<std::uint64_t> key;
-  std::vector<Pt> p;
-  std::vector<int> orig, hull, order, start, cell_vertex, col_vertex, round_vertex, per_round, off;
-  std::vector<std::uint8_t> round;
-  std::vector<char> is_hull;
-  std::vector<int> d, vt, stack;
-};
-
-template <class T>
-void ensure(std::vector<T>& v, std::size_t n) {
-  if (v.size() < n) v.resize(n);
-}
-
-// Half-edge k (0..2) of triangle t has id e = 4 t + k and runs from vertex
-// k to vertex k + 1 (mod 3). A triangle is 8 ints, its three vertices, a
-// spare, the three twin half-edges (-1: hull edge), a spare: one 32-byte
-// block per triangle.
-inline int next_edge(int e) { return (e & 3) == 2 ? e - 2 : e + 1; }
-inline int prev_edge(int e) { return (e & 3) == 0 ? e + 2 : e - 1; }
-inline int tri_of(int e) { return e >> 2; }
-
-// The Lawson flip stack: a plain array over a workspace vector, grown
-// rarely (out of line), so pushes and pops stay a store and a load.
-class EdgeStack {
- public:
-  explicit EdgeStack(std::vector<int>& buf) : buf_(buf) {
-    ensure(buf_, 256);
-    data_ = buf_.data();
-    cap_ = buf_.size();
-  }
-  bool empty() const { return n_ == 0; }
-  int pop() { return data_[--n_]; }
-  void push(int e) {
-    if (n_ == cap_) grow();
-    data_[n_++] = e;
-  }
-
- private:
-  void grow() {
-    buf_.resize(2 * cap_);
-    data_ = buf_.data();
-    cap_ = buf_.size();
-  }
-  std::vector<int>& buf_;
-  int* data_;
-  std::size_t n_ = 0, cap_;
-};
-
-// Triangle slots are rewritten in place by flips, never freed, so any slot
-// is a valid place to start a walk.
-class Mesh {
- public:
-  Mesh(Workspace& ws, const std::vector<Pt>& pts, int max_triangles)
-      : p_(pts.data()), max_triangles_(max_triangles), stack_(ws.stack) {
-    ensure(ws.d, 8 * static_cast<std::size_t>(max_triangles));
-    ensure(ws.vt, pts.size());
-    d_ = ws.d.data();
-    vt_ = ws.vt.data();
-    std::fill(vt_, vt_ + pts.size(), -1);
-  }
-
-  int triangles() const { return nt_; }
-  int vertex(int t, int k) const { return d_[8 * t + k]; }
-  // A triangle incident to inserted vertex v (kept up to date by every
-  // split and flip).
-  int triangle_of(int v) const { return vt_[v]; }
-  long long flips() const { return flips_; }
-  long long walk_steps() const { return steps_; }
-
-  // Fan over a strictly convex polygon given with orient > 0, then Lawson.
-  void init_convex(const std::vector<int>& hull) {
-    const int h = static_cast<int>(hull.size());
-    for (int i = 1; i + 1 < h; ++i) {
-      const int t = add(hull[0], hull[i], hull[i + 1]);
-      if (i > 1) link(4 * t, 4 * (t - 1) + 2);
-    }
-    for (int t = 0; t < nt_; ++t)
-      for (int k = 0; k < 3; ++k)
-        if (twin(4 * t + k) > 4 * t + k) stack_.push(4 * t + k);
-    legalize(true);
-  }
-
-  // Inserts vertex v, locating it from triangle `start`.
-  void insert(int v, int start) {
-    int on_edge = -1;
-    const int t = locate(start, p_[v], on_edge);
-    if (on_edge < 0) {
-      split_triangle(t, v);
-    } else {
-      split_edge(on_edge, v);
-    }
-    legalize(false);
-  }
-
- private:
-  int& vert(int e) { return d_[e + (e & ~3)]; }
-  int& twin(int e) { return d_[e + (e & ~3) + 4]; }
-
-  int add(int a, int b, int c) {
-    if (nt_ >= max_triangles_) throw std::logic_error("delaunay: triangle store overflow");
-    const int t = nt_++;
-    int* q = d_ + 8 * static_cast<std::size_t>(t);
-    q[0] = a;
-    q[1] = b;
-    q[2] = c;
-    q[4] = q[5] = q[6] = -1;
-    vt_[a] = vt_[b] = vt_[c] = t;
-    return t;
-  }
-
-  void link(int e, int f) {
-    twin(e) = f;
-    if (f >= 0) twin(f) = e;
-  }
-
-  // Visibility walk; valid because the triangulation is Delaunay between
-  // insertions (no cycles, Edelsbrunner). The walk never leaves the hull:
-  // every point is inside it. on_edge: the half-edge q lies on, else -1.
-  int locate(int t, const Pt& q, int& on_edge) {
-    const long long limit = 4LL * nt_ + 16;
-    for (long long step = 0; step < limit; ++step) {
-      const int* tri = d_ + 8 * static_cast<std::size_t>(t);
-      const Pt &a = p_[tri[0]], &b = p_[tri[1]], &c = p_[tri[2]];
-      // All three sides at once (no early exit: fewer mispredicted branches).
-      const std::int64_t o0 = orient(a, b, q), o1 = orient(b, c, q), o2 = orient(c, a, q);
-      const int k = o0 < 0 ? 0 : o1 < 0 ? 1 : o2 < 0 ? 2 : -1;
-      if (k < 0) {
-        const int zeros = (o0 == 0) + (o1 == 0) + (o2 == 0);
-        if (zeros > 1) throw std::logic_error("delaunay: point coincides with a vertex (duplicate not removed)");
-        on_edge = zeros == 0 ? -1 : 4 * t + (o0 == 0 ? 0 : o1 == 0 ? 1 : 2);
-        steps_ += step;
-        return t;
-      }
-      const int next = tri[4 + k];
-      if (next < 0) throw std::logic_error("delaunay: walk left the convex hull");
-      t = tri_of(next);
-    }
-    throw std::logic_error("delaunay: point location did not terminate");
-  }
-
-  // q strictly inside t = [a, b, c]: t -> [a, b, v], new [b, c, v], [c, a, v].
-  void split_triangle(int t, int v) {
-    const int e0 = 4 * t, e1 = e0 + 1, e2 = e0 + 2;
-    const int a = vert(e0), b = vert(e1), c = vert(e2);
-    const int h1 = twin(e1), h2 = twin(e2);
-    vert(e2) = v;
-    vt_[a] = vt_[b] = vt_[v] = t;
-    const int t1 = add(b, c, v);
-    const int t2 = add(c, a, v);
-    link(4 * t1, h1);
-    link(4 * t2, h2);
-    link(e1, 4 * t1 + 2);
-    link(4 * t1 + 1, 4 * t2 + 2);
-    link(4 * t2 + 1, e2);
-    stack_.push(e0);
-    stack_.push(4 * t1);
-    stack_.push(4 * t2);
-  }
-
-  // v strictly inside edge e = A -> B of T = [A, B, C] (and of its twin
-  // f = B -> A of U = [B, A, D] if any): each side is split by split_half,
-  // T -> [A, v, C] + [v, B, C], U -> [B, v, D] + [v, A, D].
-  void split_edge(int e, int v) {
-    const int f = twin(e);
-    const int t2 = split_half(e, v);
-    if (f < 0) return;  // hull edge: A -> v and v -> B stay hull edges
-    const int u2 = split_half(f, v);
-    link(e, 4 * u2);  // A -> v with v -> A
-    link(f, 4 * t2);  // B -> v with v -> B
-  }
-
-  // The triangle [A, B, C] of half-edge e = A -> B becomes [A, v, C]; the
-  // new [v, B, C] is returned (its edge v -> B left for the caller to link).
-  int split_half(int e, int v) {
-    const int en = next_edge(e), ep = prev_edge(e);
-    const int B = vert(en), C = vert(ep);
-    const int tBC = twin(en);
-    vert(en) = v;
-    vt_[vert(e)] = vt_[v] = tri_of(e);
-    const int t2 = add(v, B, C);
-    link(4 * t2 + 1, tBC);
-    link(4 * t2 + 2, en);
-    stack_.push(ep);
-    stack_.push(4 * t2 + 1);
-    return t2;
-  }
-
-  // Lawson flips over the edges on the stack. After an insertion only the
-  // two edges opposite the new vertex need rechecking after a flip; in
-  // general (all4) all four sides of the flipped quad do.
-  void legalize(bool all4) {
-    static constexpr int kNext[3] = {1, 2, 0}, kPrev[3] = {2, 0, 1};
-    while (!stack_.empty()) {
-      const int e = stack_.pop();
-      int* T = d_ + 2 * (e & ~3);  // the record of e's triangle
-      const int ke = e & 3, f = T[4 + ke];
-      if (f < 0) continue;
-      int* U = d_ + 2 * (f & ~3);
-      const int kf = f & 3, ken = kNext[ke], kfn = kNext[kf];
-      // T = [A, B, P] (e = A -> B), U = [B, A, Q] (f = B -> A).
-      const int A = T[ke], B = T[ken], P = T[kPrev[ke]], Q = U[kPrev[kf]];
-      if (in_circle(p_[A], p_[B], p_[P], p_[Q]) <= 0) continue;
-      // Flip A-B to P-Q: T -> [A, Q, P], U -> [B, P, Q].
-      const int en = (e & ~3) | ken, fn = (f & ~3) | kfn;
-      const int tAQ = U[4 + kfn], tBP = T[4 + ken];
-      T[ken] = Q;
-      U[kfn] = P;
-      vt_[A] = e >> 2;
-      vt_[B] = f >> 2;
-      link(e, tAQ);
-      link(f, tBP);
-      T[4 + ken] = fn;
-      U[4 + kfn] = en;
-      ++flips_;
-      stack_.push(e);
-      stack_.push((f & ~3) | kPrev[kf]);
-      if (all4) {
-        stack_.push((e & ~3) | kPrev[ke]);
-        stack_.push(f);
-      }
-    }
-  }
-
-  const Pt* p_;
-  int* d_ = nullptr;   // 8 ints per triangle
-  int* vt_ = nullptr;  // per vertex
-  int max_triangles_, nt_ = 0;
-  EdgeStack stack_;
-  long long flips_ = 0, steps_ = 0;
-};
-
-// Strictly convex hull, with orient > 0, of points sorted by (y, x): a
-// monotone chain over the candidates only, the first and last point of
-// every row (a hull corner is extreme in its row). cand: scratch.
-void convex_hull(const std::vector<Pt>& p, std::vector<int>& cand, std::vector<int>& h) {
-  const int n = static_cast<int>(p.size());
-  cand.clear();
-  for (int i = 0; i < n; ++i)
-    if (i == 0 || i == n - 1 || p[i - 1].y != p[i].y || p[i + 1].y != p[i].y) cand.push_back(i);
-  const int c = static_cast<int>(cand.size());
-  h.resize(2 * static_cast<std::size_t>(c) + 1);
-  int k = 0;
-  for (int j = 0; j < c; ++j) {
-    const int i = cand[j];
-    while (k >= 2 && orient(p[h[k - 2]], p[h[k - 1]], p[i]) <= 0) --k;
-    h[k++] = i;
-  }
-  for (int j = c - 2, lower = k + 1; j >= 0; --j) {
-    const int i = cand[j];
-    while (k >= lower && orient(p[h[k - 2]], p[h[k - 1]], p[i]) <= 0) --k;
-    h[k++] = i;
-  }
-  h.resize(k > 1 ? k - 1 : k);  // the last point repeats the first
-}
-
-// A fixed mix of the coordinates: the insertion rounds depend on the points
-// only, not on their order or on a random generator.
-inline std::uint32_t point_hash(const Pt& q) {
-  std::uint32_t h = static_cast<std::uint32_t>(q.x) * 0x9E3779B1u ^ static_cast<std::uint32_t>(q.y) * 0x85EBCA77u;
-  h ^= h >> 15;
-  h *= 0x2C1B3C6Du;
-  h ^= h >> 12;
-  h *= 0x297A2D39u;
-  h ^= h >> 15;
-  return h;
-}
-
-inline int isqrt(std::int64_t v) {  // floor(sqrt(v)), v >= 0
-  std::int64_t r = 0;
-  while ((r + 1) * (r + 1) <= v) ++r;
-  return static_cast<int>(r);
-}
-
-inline int trailing_zeros(std::uint32_t v) {  // v != 0
-#if defined(__GNUC__)
-  return __builtin_ctz(v);
-#else
-  int n = 0;
-  for (; !(v & 1u); v >>= 1) ++n;
-  return n;
-#endif
-}
-
-}  // namespace
-
-std::int64_t orient2d(const SupportPoint& a, const SupportPoint& b, const SupportPoint& c) {
-  return orient({a.x, a.y}, {b.x, b.y}, {c.x, c.y});
-}
-
-std::int64_t incircle(const SupportPoint& a, const SupportPoint& b, const SupportPoint& c, const SupportPoint& d) {
-  return in_circle({a.x, a.y}, {b.x, b.y}, {c.x, c.y}, {d.x, d.y});
-}
-
 void delaunay_triangulate(const std::vector<SupportPoint>& pts, std::vector<Triangle>& out, DelaunayStats* stats) {
   static thread_local Workspace ws;
   DelaunayStats st;
   st.input_points = static_cast<int>(pts.size());
   out.clear();
 
-  // Keys (y, x, index): sorted on raster input already.
+  // Range check, and whether the input is in raster order already.
   const std::size_t n = pts.size();
-  std::vector<std::uint64_t>& key = ws.key;
-  key.resize(n);
+  bool raster = true;
   for (std::size_t i = 0; i < n; ++i) {
     const SupportPoint& q = pts[i];
-    if (q.x < 0 || q.y < 0 || q.x > kDelaunayMaxCoord || q.y > kDelaunayMaxCoord)
-      throw std::invalid_argument("delaunay: point " + std::to_string(i) + " (" + std::to_string(q.x) + ", " +
-                                  std::to_string(q.y) + ") outside 0.." + std::to_string(kDelaunayMaxCoord));
-    key[i] = (static_cast<std::uint64_t>(q.y) << 46) | (static_cast<std::uint64_t>(q.x) << 32) | i;
+    if (static_cast<unsigned>(q.x) > static_cast<unsigned>(kDelaunayMaxCoord) ||
+        static_cast<unsigned>(q.y) > static_cast<unsigned>(kDelaunayMaxCoord))
+      bad_point(i, q);
+    if (i > 0) raster &= (pts[i - 1].y < q.y) | ((pts[i - 1].y == q.y) & (pts[i - 1].x <= q.x));
   }
-  const auto sorted_end = std::is_sorted_until(key.begin(), key.end());
-  if (sorted_end != key.end()) {
+  // Distinct points in raster order (p) and their input indices (orig):
+  // the first occurrence of each (x, y) in input order.
+  std::vector<XY>& p = ws.p;
+  std::vector<int>& orig = ws.orig;
+  p.resize(n);
+  orig.resize(n);
+  int m = 0, min_x = kDelaunayMaxCoord, max_x = 0;
+  const auto keep = [&](int i) {
+    const XY v{static_cast<std::int16_t>(pts[i].x), static_cast<std::int16_t>(pts[i].y)};
+    const bool dup = m > 0 && p[m - 1].x == v.x && p[m - 1].y == v.y;
+    p[m] = v;
+    orig[m] = i;
+    m += !dup;
+    min_x = std::min<int>(min_x, v.x);
+    max_x = std::max<int>(max_x, v.x);
+  };
+  if (raster) {
+    for (std::size_t i = 0; i < n; ++i) keep(static_cast<int>(i));
+  } else {
+    std::vector<std::uint64_t>& key = ws.key;
+    key.resize(n);
+    for (std::size_t i = 0; i < n; ++i)
+      key[i] = (static_cast<std::uint64_t>(pts[i].y) << 46) | (static_cast<std::uint64_t>(pts[i].x) << 32) | i;
+    const auto sorted_end = std::is_sorted_until(key.begin(), key.end());
     std::sort(sorted_end, key.end());
     std::inplace_merge(key.begin(), sorted_end, key.end());
+    for (std::size_t i = 0; i < n; ++i) keep(static_cast<int>(key[i] & 0xFFFFFFFFu));
   }
-
-  // Unique points in sorted order and their input indices.
-  std::vector<Pt>& p = ws.p;
-  std::vector<int>& orig = ws.orig;
-  p.clear();
-  orig.clear();
-  const std::uint64_t kPos = ~std::uint64_t{0} << 32;
-  for (std::size_t i = 0; i < n; ++i) {
-    if (i > 0 && (key[i] & kPos) == (key[i - 1] & kPos)) {
-      ++st.duplicates;
-      continue;
-    }
-    const int idx = static_cast<int>(key[i] & 0xFFFFFFFFu);
-    p.push_back({pts[idx].x, pts[idx].y});
-    orig.push_back(idx);
-  }
-
-  std::vector<int>& hull = ws.hull;
-  hull.clear();
-  if (p.size() >= 3) convex_hull(p, ws.order, hull);  // order: free until later
-  if (hull.size() < 3) {
+  st.duplicates = static_cast<int>(n) - m;
+  if (m < 3) {
     st.degenerate = true;
     if (stats) *stats = st;
     return;
   }
-  st.hull_vertices = static_cast<int>(hull.size());
 
-  const int m = static_cast<int>(p.size());
-  const int max_x = std::max_element(p.begin(), p.end(), [](const Pt& a, const Pt& b) { return a.x < b.x; })->x;
-  std::vector<char>& is_hull = ws.is_hull;
-  is_hull.assign(m, 0);
-  for (int v : hull) is_hull[v] = 1;
-
-  // Insertion order: rounds of a deterministic biased-randomized order
-  // (round 0 ~ 16 points, each later round doubles the density), each round
-  // in raster order, the rounds swept down the frame together with coarser
-  // rounds leading: round r runs lead(r) rows ahead of round r + 1, lead(r)
-  // about twice round r's point spacing. Every point is then inserted into
-  // a triangulation already filled around it at about half its density (no
-  // long thin fans below a raster front), and the rows being worked on stay
-  // a narrow band (cache). docs/delaunay.md.
-  int levels = 0;
-  while ((32 << levels) < m && levels < 30) ++levels;
-  std::vector<std::uint8_t>& round = ws.round;
-  round.resize(m);
-  std::vector<int>& per_round = ws.per_round;
-  per_round.assign(levels + 1, 0);
-  int min_y = kDelaunayMaxCoord, max_y = 0, min_x = kDelaunayMaxCoord;
-  for (int v = 0; v < m; ++v) {
-    const int tz = trailing_zeros(point_hash(p[v]) | (1u << levels));
-    round[v] = static_cast<std::uint8_t>(levels - tz);
-    ++per_round[round[v]];
-    min_x = std::min(min_x, p[v].x);
-    min_y = std::min(min_y, p[v].y);
-    max_y = std::max(max_y, p[v].y);
-  }
-  // off[r]: how many rows round r runs ahead of the last round.
+  // Cells of cell x cell pixels, about kPointsPerCell points each.
+  const int min_y = p[0].y, max_y = p[m - 1].y;
   const std::int64_t area = static_cast<std::int64_t>(max_x - min_x + 1) * (max_y - min_y + 1);
-  std::vector<int>& off = ws.off;
-  off.assign(levels + 1, 0);
-  for (int r = levels - 1, seen = m - per_round[levels]; r >= 0; seen -= per_round[r], --r)
-    off[r] = off[r + 1] + 2 * isqrt(area / std::max(1, seen));
-  std::vector<int>& order = ws.order;
-  {
-    const int keys = max_y - min_y + off[0] + 2;
-    std::vector<int>& start = ws.start;
-    start.assign(keys + 1, 0);
-    const auto key_of = [&](int v) { return p[v].y - min_y + off[0] - off[round[v]]; };
-    for (int v = 0; v < m; ++v)
-      if (!is_hull[v]) ++start[key_of(v) + 1];
-    for (int k = 0; k < keys; ++k) start[k + 1] += start[k];
-    order.resize(start[keys]);
-    for (int v = 0; v < m; ++v)
-      if (!is_hull[v]) order[start[key_of(v)]++] = v;
+  int cell = 1;
+  while (static_cast<std::int64_t>(cell + 1) * (cell + 1) * m <= kPointsPerCell * area) ++cell;
+  cell_table(ws.col_cell, min_x, max_x, cell);
+  cell_table(ws.row_cell, min_y, max_y, cell);
+  const int gw = ws.col_cell.back() + 1, gh = ws.row_cell.back() + 1;
+  const std::size_t cells = static_cast<std::size_t>(gw) * gh;
+  std::vector<int>& rank = ws.rank;
+  std::vector<int>& start = ws.start;
+  rank.resize(cells);
+  start.assign(cells + 1, 0);
+  CellTree tree(rank, start, gw);
+  tree.number_cells(0, gw, 0, gh);
+  // Counting sort by cell rank; within a cell rows in order, each row right
+  // to left (the (y, -x) order).
+  std::vector<int>& at = ws.at;
+  at.resize(m);
+  const int* col_cell = ws.col_cell.data() - min_x;
+  for (int i = 0; i < m; ++i) {
+    const int r = rank[static_cast<std::size_t>(ws.row_cell[p[i].y - min_y]) * gw + col_cell[p[i].x]];
+    at[i] = r;
+    ++start[r + 1];
   }
-  // A triangulation of m points with h of them on the hull has 2m - 2 - h
-  // <= 2m - 5 triangles.
-  Mesh mesh(ws, p, 2 * m);
-  mesh.init_convex(hull);
-  // Where to start each walk: at a triangle of the last vertex inserted in
-  // the point's grid cell (cells about 1.5 point spacings wide; coarser
-  // rounds have usually put one there already), else of the nearer of the
-  // round's previous vertex and its last one in the same 16-pixel column.
-  int shift = 0;
-  while (shift < 10 && (std::int64_t{4} << (2 * shift)) * m < 9 * area) ++shift;
-  const int gw = ((max_x - min_x) >> shift) + 1;
-  std::vector<int>& cell_vertex = ws.cell_vertex;
-  cell_vertex.assign(static_cast<std::size_t>(gw) * (((max_y - min_y) >> shift) + 1), -1);
-  const int cols = (max_x >> 4) + 1;
-  std::vector<int>& col_vertex = ws.col_vertex;
-  std::vector<int>& round_vertex = ws.round_vertex;
-  col_vertex.assign(static_cast<std::size_t>(levels + 1) * cols, -1);
-  round_vertex.assign(levels + 1, -1);
-  for (int v : order) {
-    const Pt at = p[v];
-    int& gv = cell_vertex[static_cast<std::size_t>((at.y - min_y) >> shift) * gw + ((at.x - min_x) >> shift)];
-    int& cv = col_vertex[static_cast<std::size_t>(round[v]) * cols + (at.x >> 4)];
-    int& rv = round_vertex[round[v]];
-    int from = gv;
-    if (from < 0) {
-      const auto dist = [&](int u) { return u < 0 ? 1 << 30 : std::abs(p[u].x - at.x) + std::abs(p[u].y - at.y); };
-      from = dist(cv) <= dist(rv) ? cv : rv;
+  for (std::size_t c = 0; c < cells; ++c) start[c + 1] += start[c];
+  ws.next.assign(start.begin(), start.end() - 1);
+  ws.q.resize(m);
+  ws.id.resize(m);
+  for (int i = 0; i < m;) {
+    int j = i + 1;
+    while (j < m && p[j].y == p[i].y) ++j;
+    for (int k = j - 1; k >= i; --k) {
+      const int pos = ws.next[at[k]]++;
+      ws.q[pos] = p[k];
+      ws.id[pos] = orig[k];
     }
-    mesh.insert(v, mesh.triangle_of(from >= 0 ? from : hull[0]));
-    gv = cv = rv = v;
+    i = j;
   }
-  st.flips = mesh.flips();
-  st.walk_steps = mesh.walk_steps();
-  st.triangles = mesh.triangles();
-  out.resize(st.triangles);
-  for (int t = 0; t < st.triangles; ++t)
-    out[t] = {orig[mesh.vertex(t, 0)], orig[mesh.vertex(t, 1)], orig[mesh.vertex(t, 2)]};
+
+  Triangulator tri(ws, m);
+  const Piece all = tree.solve(tri, 0, gw, 0, gh);
+
+  // The outer face, walked from the hull edge out of the first vertex in
+  // (x, y) order (outer face on its right, so on the left of its twin).
+  std::vector<char>& outer = ws.outer;
+  outer.assign(tri.slots(), 0);
+  {
+    const int e0 = all.e[kXMin] ^ 1;
+    int e = e0, corners = 0;
+    do {
+      outer[e] = 1;
+      const int nx = tri.lnext(e);
+      corners += orient(tri.at(e), tri.at(e ^ 1), tri.at(nx ^ 1)) != 0;
+      e = nx;
+    } while (e != e0);
+    st.hull_vertices = corners;
+  }
+  // Every inner face is a triangle: the left face of e is (org(e),
+  // dest(e), dest(onext(e))). It is written once, at the half-edge from its
+  // smallest vertex, in one pass over the slots without a branch (the
+  // test's outcome is random).
+  out.resize(2 * static_cast<std::size_t>(m));  // 2m - 2 - h triangles, and a slot to spare
+  int count = 0;
+  for (int e = 0; e < tri.slots(); ++e) {
+    const int a = tri.org(e), b = tri.org(e ^ 1), c = tri.org(tri.onext(e) ^ 1);
+    out[count] = {a, b, c};
+    count += (a >= 0) & !outer[e] & (a < b) & (a < c);
+  }
+  out.resize(count);
+  st.triangles = count;
+  st.degenerate = count == 0;
+  if (st.degenerate) st.hull_vertices = 0;
+  st.flips = tri.deleted();
+  st.walk_steps = tri.incircle_tests();
   if (stats) *stats = st;
 }
 
