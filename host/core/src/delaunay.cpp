@@ -229,7 +229,7 @@ class Triangulator {
       if (rdel) [[unlikely]] rcand = condemn(rcand, rel, r1, false);
       if (!(lvalid | rvalid)) break;
       // in_circle(l1, bd, bo, r1) > 0: r1 inside the circle of l1.
-      const bool take_right = !lvalid | (rvalid & (rel.in_circle(l1, r1) > 0));
+      const bool take_right = (!lvalid) | (rvalid & (rel.in_circle(l1, r1) > 0));
       // Right: the new base runs from r1 to bd; left: from bo to l1.
       const int a = take_right ? rcand : base ^ 1;
       const int b = take_right ? base ^ 1 : lcand ^ 1;
