@@ -6,6 +6,11 @@
 # FF, 545 RAMB36, 900 DSP). depth = LUT/CARRY4/MUXF levels of the longest
 # register-to-register path (TOOLCHAIN.md: ltp after deleting flops, RAMs,
 # DSPs). bram_pct counts a RAMB18 as half a RAMB36.
+# Each core is synthesized through its Verilog-2001 wrapper for Vivado
+# (rtl/wrap/<top>_wrap.v, flattened away: the same netlist), so the
+# wrappers cannot rot; the results keep the core's name.
+# SYNTH_CHPARAM="-set Name Value ..." overrides parameters of the synthesized
+# top (scripts/hw/resource-table.sh uses it for its window sweep).
 # Usage: scripts/synth-estimate.sh [outdir] [top...]   (default: all tops)
 set -euo pipefail
 root=$(cd "$(dirname "$0")/.." && pwd)
@@ -33,13 +38,20 @@ for entry in "${TOPS[@]}"; do
   [[ -f "$root/rtl/$dir/$top.sv" ]] || { echo "synth-estimate: $top: rtl/$dir/$top.sv missing, skipped"; continue; }
   srcs=$(ls "$root"/rtl/common/*_pkg.sv "$root"/rtl/*/*_pkg.sv 2>/dev/null | sort -u
          ls "$root"/rtl/common/*.sv "$root"/rtl/"$dir"/*.sv | grep -v '_pkg\.sv$')
+  synth_top=$top wrap=
+  if [[ -f "$root/rtl/wrap/${top}_wrap.v" ]]; then
+    synth_top=${top}_wrap wrap="read_verilog $root/rtl/wrap/${top}_wrap.v;"
+  fi
+  params="${params:-} ${SYNTH_CHPARAM:-}"
+  params=${params## }
   log="$out/$top.log"
-  echo "synth-estimate: $top (log: $log) ..."
+  echo "synth-estimate: $top via $synth_top ${params:+($params) }(log: $log) ..."
   start=$(date +%s)
   yosys -q -l "$log" -p "
     read_verilog -sv -D SYNTHESIS $(echo $srcs);
-    ${params:+chparam $params $top;}
-    synth_xilinx -family xc7 -top $top -flatten -noiopad -noclkbuf;
+    $wrap
+    ${params:+chparam $params $synth_top;}
+    synth_xilinx -family xc7 -top $synth_top -flatten -noiopad -noclkbuf;
     tee -o $out/$top.stat stat -tech xilinx;
     delete t:FD* t:RAMB* t:SRL* t:RAM* t:DSP48E1;
     tee -o $out/$top.ltp ltp -noff" >/dev/null
