@@ -156,14 +156,18 @@ proc elas_hw::kernel_cfg_text {p} {
   return $s
 }
 
-# Writes the four files into dir/{hw,petalinux}; returns their paths.
+# The four files: {path text ...}, the address map and header in hwdir,
+# the PetaLinux fragments in petadir.
+proc elas_hw::generated_files {p hwdir petadir} {
+  return [list [file join $hwdir address_map.json] [json_text $p] \
+               [file join $hwdir elas_hw_map.hpp] [header_text $p] \
+               [file join $petadir system-user.dtsi] [dtsi_text $p] \
+               [file join $petadir elas-kernel.cfg] [kernel_cfg_text $p]]
+}
+# Writes them into dir/hw and dir/petalinux; returns their paths.
 proc elas_hw::write_all {p dir} {
-  set files [list [file join $dir hw address_map.json] [json_text $p] \
-                  [file join $dir hw elas_hw_map.hpp] [header_text $p] \
-                  [file join $dir petalinux system-user.dtsi] [dtsi_text $p] \
-                  [file join $dir petalinux elas-kernel.cfg] [kernel_cfg_text $p]]
   set paths {}
-  foreach {path text} $files {
+  foreach {path text} [generated_files $p [file join $dir hw] [file join $dir petalinux]] {
     write_file $path $text
     lappend paths $path
   }

@@ -806,6 +806,7 @@ vstub::defcmd connect_bd_intf_net {-intf_net= -boundary_type=} 2 2 {
   variable conns
   set ends {}
   foreach o $pos {
+    if {$o eq ""} { fail "connect_bd_intf_net: an empty object (a get_bd_* above matched nothing)" }
     set info [intf_info $o]
     if {![llength $info]} { fail "connect_bd_intf_net: '$o' is not an interface pin or port" }
     foreach c $conns { if {[lsearch -exact $c [norm $o]] >= 0} { fail "connect_bd_intf_net: [norm $o] is already connected" } }
@@ -824,6 +825,7 @@ vstub::defcmd connect_bd_net {-net=} 2 -1 {
   set objs [flat $pos]
   set merged {}
   set keep {}
+  if {[llength $objs] < 2} { fail "connect_bd_net: fewer than two pins ({$pos}; a get_bd_pins above matched nothing?)" }
   foreach o $objs {
     if {![llength [pin_info $o]]} { fail "connect_bd_net: '$o' is not a pin" }
   }
