@@ -123,7 +123,10 @@ proc elas_hw::dtsi_text {p} {
   append s " * CONFIG_SUBSYSTEM_REMOVE_PL_DTB=y, so these are the only nodes of the PL:\n"
   append s " * every core and DMA is a generic-uio device (no kernel DMA driver), its\n"
   append s " * node name is its UIO name, its interrupt is its IRQ_F2P line. The MM2S\n"
-  append s " * interrupts of the support and dense DMAs are wired but carried by no node.\n */\n\n"
+  append s " * interrupts of the support and dense DMAs are wired but carried by no node.\n"
+  append s " * It replaces the project template's system-user.dtsi, so it keeps the\n"
+  append s " * template's include of the generated system-conf.dtsi.\n */\n\n"
+  append s "/include/ \"system-conf.dtsi\"\n\n"
   append s "/ \{\n\tchosen \{\n\t\tbootargs = \"[bootargs $p]\";\n\t\};\n"
   for {set k 0} {$k < $pairs} {incr k} {
     append s "\n\t/* [expr {[dict get $lay buffer] / 1048576.0}] MiB: two sets of frame [dict get $lay frame], records [dict get $lay records], grid [dict get $lay grid], disparity [dict get $lay disparity] bytes */\n"

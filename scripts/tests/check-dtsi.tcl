@@ -7,7 +7,8 @@
 # after the devices with their reg windows and interrupts (IRQ_F2P index i
 # -> <0 29+i 4> for i < 8, <0 52+i-8 4> for 8..15, parent the GIC), the
 # u-dma-buf nodes with the sizes of the board contract recomputed here,
-# bootargs (uio_pdrv_genirq.of_id, cma) and fclk-enable.
+# bootargs (uio_pdrv_genirq.of_id, cma), fclk-enable and the include of
+# PetaLinux's system-conf.dtsi (a stand-in in dt/).
 # Usage: tclsh check-dtsi.tcl WORKDIR [-corrupt irq|reg|size|syntax] [gen-hw options]
 #   -corrupt: edit the generated fragment first; the check then passes only
 #             if it catches the edit (shows that the comparison can fail).
@@ -65,7 +66,7 @@ set pp [file join $work board.pp.dts]
 exec cpp -nostdinc -undef -D__DTS__ -x assembler-with-cpp -I [file join $here dt] -I [file join $work petalinux] \
   [file join $here dt board.dts] -o $pp
 set dtb [file join $work board.dtb]
-if {[catch {exec dtc -I dts -O dtb -o $dtb $pp 2>@1} msg opts] || $msg ne ""} {
+if {[catch {exec dtc -i [file join $here dt] -i [file join $work petalinux] -I dts -O dtb -o $dtb $pp 2>@1} msg opts] || $msg ne ""} {
   finish [list "dtc: $msg"] ? ""
 }
 set dts [exec dtc -I dtb -O dts $dtb 2>@1]
@@ -150,6 +151,7 @@ if {[string first uio_pdrv_genirq.of_id=generic-uio $boot] < 0} { lappend errs "
 if {![regexp {cma=(\d+)M} $boot -> cma] || $cma * 1048576 < $total + 32 * 1048576 || $cma != [dict get $map cma_mib]} {
   lappend errs "bootargs cma ([expr {[info exists cma] ? $cma : "none"}] MiB) does not cover the buffers ($total bytes) or differs from the map"
 }
+if {[prop $tree /chosen stdout-path] eq "<missing>"} { lappend errs "system-conf.dtsi (PetaLinux's) is not included" }
 if {[prop $tree /axi/slcr@f8000000/clkc@100 fclk-enable] ne 1} { lappend errs "FCLK_CLK0 not kept enabled (fclk-enable)" }
 
 finish $errs $pairs "$pairs pair(s), [llength $uio] generic-uio nodes, $pairs u-dma-buf of [expr {2 * $set}] bytes, cma [dict get $map cma_mib]M, dtc clean"
