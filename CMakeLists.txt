@@ -43,6 +43,9 @@ if(ELAS_BUILD_TESTS)
   add_subdirectory(host/tests)
 endif()
 
+# Checks of the Vivado/PetaLinux scripts without the vendor tools.
+add_subdirectory(scripts/tests)
+
 if(ELAS_BUILD_VERIF)
   find_package(verilator 5.0 REQUIRED HINTS $ENV{VERILATOR_ROOT})
   add_subdirectory(verif)

@@ -6,7 +6,12 @@ ALOE      := /usr/share/doc/opencv-doc/examples/data
 DEMO_OUT  := out/demo
 ELAS      := $(BUILD)/bin/elas-soc
 
-.PHONY: all deps configure build verilate test demo synth-estimate check-primitives lint cross clean
+VIVADO      ?= vivado
+VIVADO_OUT  ?= $(BUILD)/vivado
+VIVADO_ARGS ?=
+
+.PHONY: all deps configure build verilate test demo synth-estimate check-primitives lint cross clean \
+        vivado vivado-ooc hw-files test-hw resource-table
 
 all: build
 
@@ -41,6 +46,37 @@ check-primitives:
 
 lint:
 	@scripts/lint.sh
+
+# The Vivado batch flow (docs/hardware.md): OOC synthesis of each core, the
+# ZC706 block design, implementation, bitstream and XSA in $(VIVADO_OUT).
+# Options go in VIVADO_ARGS, e.g. VIVADO_ARGS="-pairs 2 -num_disp 64".
+vivado:
+	@command -v $(VIVADO) >/dev/null 2>&1 || { \
+	  echo "make vivado: '$(VIVADO)' not found on PATH. Install Vivado, source its settings64.sh" >&2; \
+	  echo "  (or set VIVADO=/path/to/bin/vivado). Without Vivado, 'make test-hw' checks the flow" >&2; \
+	  echo "  against a stub; docs/hardware.md says what that does not cover." >&2; exit 1; }
+	mkdir -p $(VIVADO_OUT)
+	cd $(VIVADO_OUT) && $(VIVADO) -mode batch -nojournal -log vivado.log \
+	  -source $(CURDIR)/scripts/vivado/build.tcl -tclargs -out $(abspath $(VIVADO_OUT)) $(VIVADO_ARGS)
+
+# Only the out-of-context synthesis of each core (utilisation, timing).
+vivado-ooc:
+	@$(MAKE) --no-print-directory vivado VIVADO_ARGS="-flow ooc $(VIVADO_ARGS)"
+
+# Regenerates the committed address map, header, device-tree and kernel
+# fragments (one pair, default parameters) from scripts/hw/elas_hw.tcl.
+hw-files:
+	tclsh scripts/hw/gen-hw.tcl --committed
+
+# The checks of the hardware scripts alone (a subset of make test).
+test-hw: deps configure
+	cmake --build $(BUILD) -j $(JOBS) --target elas_hw_map_tests
+	cd $(BUILD) && ctest -L hw --output-on-failure -j $(JOBS)
+
+# Yosys estimates over the census windows into docs/hardware-resources.md
+# (about 30 minutes serially; not part of make test).
+resource-table:
+	@scripts/hw/resource-table.sh $(BUILD)/resource-table
 
 # The OpenCV-free core (reference model, geometry) and its tests for the
 # Zynq's Cortex-A9, run under qemu-arm.

@@ -3,8 +3,10 @@
 # Idempotent; non-interactive. Usage: scripts/install-deps.sh [--cross]
 set -euo pipefail
 
+# tcl and device-tree-compiler: the checks of the Vivado/PetaLinux scripts
+# (tclsh runs them against a stub, dtc compiles the device-tree fragment).
 packages=(verilator yosys g++ make cmake ninja-build catch2 libfmt-dev libopencv-dev
-          libcli11-dev nlohmann-json3-dev opencv-doc)
+          libcli11-dev nlohmann-json3-dev opencv-doc tcl device-tree-compiler)
 if [[ "${1:-}" == "--cross" ]]; then
   packages+=(g++-arm-linux-gnueabihf qemu-user)
 fi

@@ -36,7 +36,7 @@ target_link_libraries(elas_verif_common INTERFACE elas_core)
 
 # ELAS_VERIF_SUBDIRS narrows the verilated models built (a developer's
 # private build dir); the default builds all of them.
-set(ELAS_VERIF_SUBDIRS "common;support;dense;driver;bench" CACHE STRING "verif/ subdirectories to build")
+set(ELAS_VERIF_SUBDIRS "common;support;dense;driver;bench;wrap" CACHE STRING "verif/ subdirectories to build")
 foreach(sub ${ELAS_VERIF_SUBDIRS})
   if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${sub}/CMakeLists.txt)
     add_subdirectory(${sub})

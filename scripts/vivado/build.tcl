@@ -35,6 +35,12 @@ proc elas_viv::main {argv} {
   file mkdir $out
   elas_viv::log "part [dict get $p part], [dict get $p pairs] pair(s), clock [dict get $p clock_mhz] MHz, D [dict get $p num_disp], Ws [dict get $p support_window], Wd [dict get $p dense_window], [dict get $p max_width] x [dict get $p max_height], flow [dict get $p flow], out $out"
   set flow [dict get $p flow]
+  # Yosys at D 128: 299 + 278 DSP48E1 per pair (docs/hardware-resources.md),
+  # about linear in D; the XC7Z045 has 900.
+  set dsp [expr {round([dict get $p pairs] * 577.0 * [dict get $p num_disp] / 128)}]
+  if {$dsp > 900} {
+    elas_viv::log "WARNING: about $dsp DSP48E1 needed ([dict get $p pairs] pairs at D [dict get $p num_disp], Yosys estimate), the XC7Z045 has 900: placement will fail; lower -num_disp"
+  }
   if {$flow eq "ooc" || $flow eq "all"} { elas_viv::ooc_all $p }
   if {$flow ne "ooc"} {
     elas_viv::make_project $p
