@@ -57,3 +57,4 @@ if(TARGET nlohmann_json::nlohmann_json AND ELAS_BUILD_TESTS)
 endif()
 
 elas_hw_test(make_vivado_without_vivado TOOLS make COMMAND bash ${T}/check-make-vivado.sh ${CMAKE_SOURCE_DIR})
+elas_hw_test(resource_table_render TOOLS tclsh COMMAND bash ${T}/check-resource-table.sh ${W}/resource_table)

@@ -123,6 +123,7 @@ set mutations {
   negative-setup-slack {} {} {} {-wns -0.021} {-flow impl} 1 {routed design: timing not met \(WNS -0.021}
   negative-hold-slack {} {} {} {-whs -0.004} {-flow impl} 1 {routed design: timing not met .*WHS -0.004}
   negative-ooc-slack {} {} {} {-wns -0.3} {-flow ooc} 1 {elas_support out of context: timing not met}
+  unconstrained-slack {} {} {} {-wns inf} {-flow ooc} 1 {worst slack 'inf' is not a number}
   option-pairs {} {} {} {} {-pairs 3} 2 {option -pairs: '3' is not 1 or 2}
   option-window {} {} {} {} {-support_window 8} 2 {option -support_window: 8 is not odd}
   option-width {} {} {} {} {-max_width 1000} 2 {option -max_width: 1000 is not a power of two}

@@ -44,6 +44,11 @@ proc elas_viv::timing_ok {what report} {
   if {$setup eq "" || $hold eq ""} { error "$what: no timed paths (is the clock constrained?), see $report" }
   set wns [get_property SLACK $setup]
   set whs [get_property SLACK $hold]
+  foreach v [list $wns $whs] {
+    if {![string is double -strict $v] || [string match -nocase *inf* $v]} {
+      error "$what: worst slack '$v' is not a number (unconstrained paths?), see $report"
+    }
+  }
   log [format "%s: WNS %.3f ns, WHS %.3f ns (%s)" $what $wns $whs $report]
   if {$wns < 0 || $whs < 0} {
     error [format "%s: timing not met (WNS %.3f ns, WHS %.3f ns), see %s" $what $wns $whs $report]
