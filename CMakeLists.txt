@@ -31,7 +31,7 @@ if(ELAS_BUILD_TESTS)
 endif()
 
 if(ELAS_BUILD_TOOLS)
-  find_package(OpenCV REQUIRED COMPONENTS core imgproc imgcodecs)
+  find_package(OpenCV REQUIRED COMPONENTS core imgproc imgcodecs calib3d)
   find_package(CLI11 REQUIRED)
   find_package(fmt REQUIRED)
   find_package(nlohmann_json 3 REQUIRED)

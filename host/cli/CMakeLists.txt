@@ -1,7 +1,7 @@
 # OpenCV edge: image I/O, evaluation, synthetic scenes, and the elas-soc tool.
-add_library(elas_cv STATIC image_io.cpp evaluate.cpp)
+add_library(elas_cv STATIC image_io.cpp evaluate.cpp postprocess.cpp eval_set.cpp)
 target_include_directories(elas_cv PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(elas_cv PUBLIC elas_core ${OpenCV_LIBS})
+target_link_libraries(elas_cv PUBLIC elas_core ${OpenCV_LIBS} fmt::fmt)
 target_include_directories(elas_cv SYSTEM PUBLIC ${OpenCV_INCLUDE_DIRS})
 target_compile_options(elas_cv PRIVATE ${ELAS_WARNINGS})
 

@@ -1,8 +1,11 @@
 // elas-soc: ELAS stereo matching with the bit-exact reference model of the
-// Zynq pipeline (and, later, the accelerators), plus evaluation and
-// synthetic test scenes.
+// Zynq pipeline (and, later, the accelerators), host post-processing,
+// evaluation of one map or of a whole dataset, and synthetic test scenes.
 #include <CLI/CLI.hpp>
+#include <chrono>
 #include <cstdio>
+#include <iostream>
+#include <unistd.h>
 #include <filesystem>
 #include <fmt/core.h>
 #include <fmt/format.h>
@@ -14,8 +17,10 @@
 #include "elas/delaunay.hpp"
 #include "elas/pipeline.hpp"
 #include "elas/synth_scene.hpp"
+#include "eval_set.hpp"
 #include "evaluate.hpp"
 #include "image_io.hpp"
+#include "postprocess.hpp"
 
 namespace fs = std::filesystem;
 using nlohmann::json;
@@ -29,18 +34,35 @@ struct UsageError : std::runtime_error {
   using std::runtime_error::runtime_error;
 };
 
+// Options of the pipeline shared by `match` and `eval-set`.
+struct PipelineOptions {
+  std::optional<int> disp_num;
+  std::optional<int> dense_window;
+  double scale = 1.0;
+  bool lr_off = false;
+  bool no_subpixel = false;
+  std::string pen;
+  std::string speckle;   // "SIZE,DIFF"
+  std::string gap_fill;  // "N" or "full"
+  elas::EvalOptions eval;
+};
+
 struct MatchOptions {
   std::string left, right, out;
   std::string backend = "ref";
   int disparities = 128;
-  std::optional<int> disp_num;
-  std::optional<int> dense_window;
-  double scale = 1.0;
   std::string color, gt, report, prior, dump;
   double gt_scale = 0;
-  bool lr_off = false;
-  std::string pen;
-  elas::EvalOptions eval;
+  PipelineOptions pipe;
+};
+
+// Host stages after the hardware (H5), in this order: speckle removal, gap
+// interpolation.
+struct HostPost {
+  int speckle_size = 0;  // 0 = off
+  double speckle_diff = 0;
+  int gap = 0;           // 0 = off
+  bool fill_all = false;
 };
 
 json eval_json(const elas::EvalResult& e) {
@@ -48,13 +70,16 @@ json eval_json(const elas::EvalResult& e) {
           {"error_estimated_pct", e.error_estimated_pct()},
           {"error_interpolated_pct", e.error_interpolated_pct()},
           {"mae", e.mae()},
+          {"bad1_pct", e.bad1_pct()},
+          {"bad2_pct", e.bad2_pct()},
           {"gt_pixels", e.gt_pixels},
           {"estimates", e.estimates}};
 }
 
 void print_eval(const elas::EvalResult& e) {
-  fmt::print("density {:.2f} %  error (estimated) {:.2f} %  error (interpolated) {:.2f} %  MAE {:.3f} px\n",
-             e.density_pct(), e.error_estimated_pct(), e.error_interpolated_pct(), e.mae());
+  fmt::print("density {:.2f} %  error (estimated) {:.2f} %  error (interpolated) {:.2f} %  MAE {:.3f} px  "
+             "bad-1 {:.2f} %  bad-2 {:.2f} %\n",
+             e.density_pct(), e.error_estimated_pct(), e.error_interpolated_pct(), e.mae(), e.bad1_pct(), e.bad2_pct());
 }
 
 std::string grid_text(const elas::GridMasks& g) {
@@ -107,9 +132,50 @@ void parse_pen(const std::string& text, elas::DenseParams& d) {
   if (i != 8) throw UsageError(fmt::format("--pen takes 8 comma-separated values, got {}", i));
 }
 
-int run_match(MatchOptions& o, elas::PipelineParams& p) {
-  if (!(o.scale > 0)) throw UsageError(fmt::format("--scale {} must be > 0", o.scale));
-  elas::set_disparities(p, o.disparities);
+HostPost parse_post(const PipelineOptions& o) {
+  HostPost h;
+  if (!o.speckle.empty()) {
+    const std::size_t comma = o.speckle.find(',');
+    bool ok = comma != std::string::npos;
+    try {
+      std::size_t a = 0, b = 0;
+      if (ok) {
+        h.speckle_size = std::stoi(o.speckle.substr(0, comma), &a);
+        h.speckle_diff = std::stod(o.speckle.substr(comma + 1), &b);
+        ok = a == comma && b == o.speckle.size() - comma - 1 && h.speckle_size >= 1 && h.speckle_diff >= 0;
+      }
+    } catch (const std::exception&) {
+      ok = false;
+    }
+    if (!ok) throw UsageError("--speckle '" + o.speckle + "': expected SIZE,DIFF (SIZE >= 1 pixels, DIFF >= 0 px)");
+  }
+  if (!o.gap_fill.empty()) {
+    if (o.gap_fill == "full") {
+      h.fill_all = true;
+    } else {
+      bool ok = false;
+      try {
+        std::size_t used = 0;
+        h.gap = std::stoi(o.gap_fill, &used);
+        ok = used == o.gap_fill.size() && h.gap >= 1;
+      } catch (const std::exception&) {
+      }
+      if (!ok) throw UsageError("--gap-fill '" + o.gap_fill + "': expected a gap width >= 1 or 'full'");
+    }
+  }
+  return h;
+}
+
+std::vector<std::uint16_t> post_process(std::vector<std::uint16_t> disp, int w, int h, const HostPost& post) {
+  elas::remove_speckles(disp, w, h, post.speckle_size, post.speckle_diff);
+  if (post.fill_all) elas::fill_background(disp, w, h);
+  else elas::interpolate_gaps(disp, w, h, post.gap);
+  return disp;
+}
+
+// The parameters of a run with `disparities` = D and the options applied.
+elas::PipelineParams params_for(const PipelineOptions& o, elas::PipelineParams p, int disparities) {
+  elas::set_disparities(p, disparities);
   if (o.disp_num) p.support.disp_num = p.dense.disp_num = *o.disp_num;
   if (o.dense_window) {
     p.dense.window = *o.dense_window;
@@ -121,45 +187,67 @@ int run_match(MatchOptions& o, elas::PipelineParams& p) {
   }
   if (!o.pen.empty()) parse_pen(o.pen, p.dense);
   p.dense.lr_en = !o.lr_off;
+  p.dense.subpixel_en = !o.no_subpixel;
   elas::validate(p);
+  return p;
+}
 
-  elas::ImageU8 left = elas::rescale(elas::read_gray(o.left), o.scale);
-  elas::ImageU8 right = elas::rescale(elas::read_gray(o.right), o.scale);
-  if (left.width != right.width || left.height != right.height)
-    throw UsageError(fmt::format("{} is {}x{} but {} is {}x{}", o.left, left.width, left.height, o.right,
-                                 right.width, right.height));
-  elas::validate_frame(left.width, left.height, p);
-
-  std::optional<elas::Image<float>> gt;
-  if (!o.gt.empty()) gt = load_gt(o.gt, o.gt_scale, o.scale, left.width, left.height);
-  std::optional<elas::SparseMap> prior;
-  if (!o.prior.empty()) prior = elas::read_sparse_png(o.prior, left.width, left.height);
-
+elas::PipelineInputs pipeline_inputs(const elas::ImageU8& left, const elas::ImageU8& right,
+                                     const elas::SparseMap* prior) {
   elas::PipelineInputs in;
   in.left = &left;
   in.right = &right;
-  in.prior_override = prior ? &*prior : nullptr;
+  in.prior_override = prior;
   // H3 triangulator
   in.triangulate = [](const std::vector<elas::SupportPoint>& pts) { return elas::delaunay_triangulate(pts); };
+  return in;
+}
+
+void read_pair(const std::string& lpath, const std::string& rpath, double scale, elas::ImageU8& left,
+               elas::ImageU8& right) {
+  left = elas::rescale(elas::read_gray(lpath), scale);
+  right = elas::rescale(elas::read_gray(rpath), scale);
+  if (left.width != right.width || left.height != right.height)
+    throw UsageError(fmt::format("{} is {}x{} but {} is {}x{}", lpath, left.width, left.height, rpath, right.width,
+                                 right.height));
+}
+
+int run_match(MatchOptions& o, const elas::PipelineParams& base) {
+  if (!(o.pipe.scale > 0)) throw UsageError(fmt::format("--scale {} must be > 0", o.pipe.scale));
+  const elas::PipelineParams p = params_for(o.pipe, base, o.disparities);
+  const HostPost post = parse_post(o.pipe);
+
+  elas::ImageU8 left, right;
+  read_pair(o.left, o.right, o.pipe.scale, left, right);
+  elas::validate_frame(left.width, left.height, p);
+
+  std::optional<elas::Image<float>> gt;
+  if (!o.gt.empty()) gt = load_gt(o.gt, o.gt_scale, o.pipe.scale, left.width, left.height);
+  std::optional<elas::SparseMap> prior;
+  if (!o.prior.empty()) prior = elas::read_sparse_png(o.prior, left.width, left.height);
 
   fmt::print("elas-soc match: {}x{}, D = {}, backend {}, {} thread(s)\n", left.width, left.height,
              p.synth.num_disp, o.backend, elas::resolve_threads(p.threads));
-  const elas::PipelineResult r = elas::run_pipeline(in, p);
+  elas::PipelineResult r = elas::run_pipeline(pipeline_inputs(left, right, prior ? &*prior : nullptr), p);
+  const auto t0 = std::chrono::steady_clock::now();
+  const std::vector<std::uint16_t> disp = post_process(r.dense.disp, r.width, r.height, post);
+  r.stages.push_back({"H5 host post-processing",
+                      std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count()});
 
   std::optional<elas::EvalResult> ev;
-  if (gt) ev = elas::evaluate(elas::disparity_of(r.dense.disp, r.width, r.height), *gt, o.eval);
+  if (gt) ev = elas::evaluate(elas::disparity_of(disp, r.width, r.height), *gt, o.pipe.eval);
 
   // Outputs only after everything succeeded.
   auto parent_dirs = [](const std::string& f) {
     const fs::path dir = fs::path(f).parent_path();
     if (!dir.empty()) elas::make_dirs(dir.string());
   };
-  const elas::Image<std::uint16_t> kitti = elas::kitti_from_disp16(r.dense.disp, r.width, r.height);
+  const elas::Image<std::uint16_t> kitti = elas::kitti_from_disp16(disp, r.width, r.height);
   parent_dirs(o.out);
   elas::write_png16(o.out, kitti);
   if (!o.color.empty()) {
     parent_dirs(o.color);
-    elas::write_color(o.color, r.dense.disp, r.width, r.height, p.dense.disp_num);
+    elas::write_color(o.color, disp, r.width, r.height, p.dense.disp_num);
   }
   if (!o.dump.empty()) {
     elas::make_dirs(o.dump);
@@ -182,7 +270,7 @@ int run_match(MatchOptions& o, elas::PipelineParams& p) {
   fmt::print("{:<24} {:>10.2f}\n", "total", r.total_ms());
   stages["total"] = r.total_ms();
   long long valid = 0;
-  for (auto v : r.dense.disp) valid += v != elas::kDispInvalid;
+  for (auto v : disp) valid += v != elas::kDispInvalid;
   fmt::print("support points {} (used {}), triangles {}, prior pixels {}, dense valid {} ({:.1f} %)\n",
              r.kept.size(), r.used.size(), r.triangles.size(), r.prior_stats.pixels, valid,
              100.0 * valid / (static_cast<double>(r.width) * r.height));
@@ -204,6 +292,80 @@ int run_match(MatchOptions& o, elas::PipelineParams& p) {
     elas::write_text(o.report, j.dump(2) + "\n");
   }
   fmt::print("wrote {}\n", o.out);
+  return 0;
+}
+
+struct EvalSetOptions {
+  std::string dir, manifest, csv, json_out;
+  double gt_scale = 0;
+  std::optional<int> disparities;  // overrides every pair's D
+  int threads = 0;                 // pairs in parallel; 0 = all cores
+  PipelineOptions pipe;
+};
+
+int run_eval_set(EvalSetOptions& o, const elas::PipelineParams& base) {
+  if (!(o.pipe.scale > 0)) throw UsageError(fmt::format("--scale {} must be > 0", o.pipe.scale));
+  if (o.threads < 0) throw UsageError(fmt::format("--threads {} must be >= 0", o.threads));
+  const HostPost post = parse_post(o.pipe);
+  params_for(o.pipe, base, o.disparities.value_or(base.synth.num_disp));  // options checked before any run
+  std::vector<elas::EvalPair> pairs = elas::discover_pairs(o.dir, o.manifest, o.gt_scale);
+  for (auto& pr : pairs) {
+    if (o.gt_scale > 0) pr.gt_scale = o.gt_scale;
+    if (o.disparities) pr.disparities = *o.disparities;
+    for (const std::string* f : {&pr.left, &pr.right, &pr.gt})
+      if (!fs::is_regular_file(*f)) throw elas::FileError(*f + ": no such file (pair " + pr.name + ")");
+  }
+  const int workers = elas::resolve_threads(o.threads);
+  fmt::print("elas-soc eval-set: {} pair(s) in {}, {} worker(s)\n", pairs.size(), o.dir, workers);
+  std::fflush(stdout);
+
+  auto run_one = [&](const elas::EvalPair& pr) {
+    elas::ImageU8 left, right;
+    read_pair(pr.left, pr.right, o.pipe.scale, left, right);
+    const elas::Image<float> gt = load_gt(pr.gt, pr.gt_scale, o.pipe.scale, left.width, left.height);
+    float max_gt = 0;
+    for (float g : gt.px) max_gt = std::max(max_gt, g);
+    elas::PipelineParams p = params_for(o.pipe, base, pr.disparities ? pr.disparities : elas::gt_disparities(max_gt));
+    p.threads = 1;  // the workers run pairs in parallel
+    elas::validate_frame(left.width, left.height, p);
+    const auto t0 = std::chrono::steady_clock::now();
+    const elas::PipelineResult r = elas::run_pipeline(pipeline_inputs(left, right, nullptr), p);
+    const std::vector<std::uint16_t> disp = post_process(r.dense.disp, r.width, r.height, post);
+    elas::PairOutcome out;
+    out.ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
+    out.width = r.width;
+    out.height = r.height;
+    out.disparities = p.dense.disp_num;
+    out.eval = elas::evaluate(elas::disparity_of(disp, r.width, r.height), gt, o.pipe.eval);
+    return out;
+  };
+  const std::vector<elas::PairOutcome> res = elas::run_pairs(pairs, workers, run_one, std::cerr, isatty(2) != 0);
+
+  fmt::print("{}", elas::table_text(pairs, res));
+  std::string first_error;
+  for (std::size_t i = 0; i < res.size() && first_error.empty(); ++i)
+    if (!res[i].error.empty()) first_error = pairs[i].name + ": " + res[i].error;
+  if (!first_error.empty()) throw UsageError(first_error);  // no output file
+
+  if (!o.csv.empty()) elas::write_text(o.csv, elas::csv_text(pairs, res));
+  if (!o.json_out.empty()) {
+    json jp = json::array();
+    for (std::size_t i = 0; i < pairs.size(); ++i) {
+      json e = eval_json(res[i].eval);
+      e["pair"] = pairs[i].name;
+      e["width"] = res[i].width;
+      e["height"] = res[i].height;
+      e["disparities"] = res[i].disparities;
+      e["time_ms"] = res[i].ms;
+      jp.push_back(e);
+    }
+    const elas::EvalMean m = elas::mean_of(res);
+    const json mean = {{"pairs", m.pairs},          {"error_interpolated_pct", m.interpolated},
+                       {"error_estimated_pct", m.estimated}, {"density_pct", m.density},
+                       {"mae", m.mae},              {"bad1_pct", m.bad1},
+                       {"bad2_pct", m.bad2},        {"time_ms", m.ms}};
+    elas::write_text(o.json_out, json{{"dir", o.dir}, {"pairs", jp}, {"mean", mean}}.dump(2) + "\n");
+  }
   return 0;
 }
 
@@ -243,37 +405,19 @@ int run_synth(const std::string& dir, int w, int h, unsigned seed) {
 
 }  // namespace
 
-int main(int argc, char** argv) {
-  CLI::App app{"elas-soc: ELAS stereo matching, the reference model of the Zynq pipeline"};
-  app.require_subcommand(1);
-  app.set_version_flag("--version", "elas-soc 0.1.0");
-
-  // ---- match ----
-  MatchOptions o;
-  elas::PipelineParams p;
-  auto* m = app.add_subcommand("match", "compute a disparity map (KITTI 16-bit PNG: 256 d, 0 = invalid)");
-  m->add_option("LEFT", o.left, "left image (any OpenCV-readable format; colour becomes grey)")->required();
-  m->add_option("RIGHT", o.right, "right image")->required();
-  m->add_option("-o,--output", o.out, "output disparity PNG")->required();
-  m->add_option("--backend", o.backend, "ref = the C++ reference model")->check(CLI::IsMember({"ref"}))->capture_default_str();
-  m->add_option("--disparities", o.disparities, "D: disparity range 0..D-1 (16..256); sets DISP_NUM too")->capture_default_str();
-  m->add_option("--disp-num", o.disp_num, "DISP_NUM register below D (16..D)");
-  m->add_option("--support-window", p.support.window, "census window of the support stage (odd, 3..13)")->capture_default_str();
-  m->add_option("--dense-window", o.dense_window, "census window of the dense stage (odd, 3..9; default 5; sets the default PEN table)");
-  m->add_option("--subsample", p.host.subsample, "K: keep every K-th support point for the triangulation")->capture_default_str();
-  m->add_option("--grid", p.dense.grid_size, "G: grid cell size (GRID_SIZE, 4..64)")->capture_default_str();
-  m->add_option("--scale", o.scale, "resample both images (and the GT) by this factor first")->capture_default_str();
-  m->add_option("--color", o.color, "also write a colour-mapped disparity PNG");
-  m->add_option("--gt", o.gt, "ground truth to evaluate against (KITTI 16-bit PNG, Middlebury 8-bit PNG/PGM, PFM)");
-  m->add_option("--gt-scale", o.gt_scale, "GT value per pixel of disparity (default: 256 for 16-bit, 1 for 8-bit/PFM)");
-  m->add_flag("--no-column-fill", [&o](std::int64_t) { o.eval.column_fill = false; },
+// Options of the pipeline, its registers and the host post-processing,
+// for `match` and `eval-set` alike.
+void add_pipeline_options(CLI::App* c, PipelineOptions& o, elas::PipelineParams& p) {
+  c->add_option("--disp-num", o.disp_num, "DISP_NUM register below D (16..D)");
+  c->add_option("--support-window", p.support.window, "census window of the support stage (odd, 3..13)")->capture_default_str();
+  c->add_option("--dense-window", o.dense_window, "census window of the dense stage (odd, 3..9; default 5; sets the default PEN table)");
+  c->add_option("--subsample", p.host.subsample, "K: keep every K-th support point for the triangulation")->capture_default_str();
+  c->add_option("--grid", p.dense.grid_size, "G: grid cell size (GRID_SIZE, 4..64)")->capture_default_str();
+  c->add_option("--scale", o.scale, "resample both images (and the GT) by this factor first")->capture_default_str();
+  c->add_flag("--no-column-fill", [&o](std::int64_t) { o.eval.column_fill = false; },
               "evaluation: leave rows without any estimate empty (bad), as SPEC §12's figures do");
-  m->add_option("--report", o.report, "write stage times, counts and errors as JSON");
-  m->add_option("--threads", p.threads, "worker threads (0 = all cores)")->capture_default_str();
-  m->add_flag("--grid-only", p.grid_only, "no triangulation: prior NONE everywhere");
-  m->add_option("--prior", o.prior, "read the prior from a 16-bit PNG (mu + 1, 0 = NONE) instead of computing it");
-  m->add_option("--dump", o.dump, "write the intermediates (support, consistent, records, grid, prior, dense_raw, disparity)");
-  auto* adv = m->add_option_group("pipeline registers", "SPEC §11 run-time parameters");
+  c->add_flag("--grid-only", p.grid_only, "no triangulation: prior NONE everywhere");
+  auto* adv = c->add_option_group("pipeline registers", "SPEC §11 run-time parameters and the dense core's stages");
   adv->add_option("--min-candidates", p.support.min_candidates, "MIN_CANDIDATES (2..D)")->capture_default_str();
   adv->add_option("--m2-excl", p.support.m2_excl, "M2_EXCL: neighbours of d1 excluded from m2 (0..2)")->capture_default_str();
   adv->add_option("--ratio", p.support.ratio, "RATIO: accept iff 256 m1 < RATIO m2; 0 = shift-sum test")->capture_default_str();
@@ -287,8 +431,52 @@ int main(int argc, char** argv) {
   adv->add_option("--pen-out", p.dense.pen_out, "PEN_OUT: cost added outside the plane band")->capture_default_str();
   adv->add_flag("--no-lr", o.lr_off, "LR_EN = 0: no left-right check");
   adv->add_option("--lr-thresh", p.dense.lr_thresh, "LR_THRESH")->capture_default_str();
+  adv->add_flag("--no-subpixel", o.no_subpixel, "SUBPIXEL_EN = 0: integer disparities (16 d)");
+  adv->add_option("--median", p.dense.median, "MEDIAN: 3 = 3x3 median of the dense output, 0 = off")->capture_default_str();
   adv->add_flag("--corners", p.host.corners, "add the four image corners to the support set");
   adv->add_flag("--grid-diffusion", p.host.grid_diffusion, "OR each grid mask with its 3x3 neighbours");
+  auto* host = c->add_option_group("host post-processing", "after the hardware stages; off by default");
+  host->add_option("--speckle", o.speckle,
+                   "SIZE,DIFF: cv::filterSpeckles, regions of at most SIZE pixels (4-neighbours within DIFF px) become invalid");
+  host->add_option("--gap-fill", o.gap_fill,
+                   "N: fill row/column gaps of at most N invalid pixels (libelas style); 'full': KITTI background fill");
+}
+
+int main(int argc, char** argv) {
+  CLI::App app{"elas-soc: ELAS stereo matching, the reference model of the Zynq pipeline"};
+  app.require_subcommand(1);
+  app.set_version_flag("--version", "elas-soc 0.1.0");
+  elas::PipelineParams p;
+
+  // ---- match ----
+  MatchOptions o;
+  auto* m = app.add_subcommand("match", "compute a disparity map (KITTI 16-bit PNG: 256 d, 0 = invalid)");
+  m->add_option("LEFT", o.left, "left image (any OpenCV-readable format; colour becomes grey)")->required();
+  m->add_option("RIGHT", o.right, "right image")->required();
+  m->add_option("-o,--output", o.out, "output disparity PNG")->required();
+  m->add_option("--backend", o.backend, "ref = the C++ reference model")->check(CLI::IsMember({"ref"}))->capture_default_str();
+  m->add_option("--disparities", o.disparities, "D: disparity range 0..D-1 (16..256); sets DISP_NUM too")->capture_default_str();
+  m->add_option("--color", o.color, "also write a colour-mapped disparity PNG");
+  m->add_option("--gt", o.gt, "ground truth to evaluate against (KITTI 16-bit PNG, Middlebury 8-bit PNG/PGM, PFM)");
+  m->add_option("--gt-scale", o.gt_scale, "GT value per pixel of disparity (default: 256 for 16-bit, 1 for 8-bit/PFM)");
+  m->add_option("--report", o.report, "write stage times, counts and errors as JSON");
+  m->add_option("--threads", p.threads, "worker threads (0 = all cores)")->capture_default_str();
+  m->add_option("--prior", o.prior, "read the prior from a 16-bit PNG (mu + 1, 0 = NONE) instead of computing it");
+  m->add_option("--dump", o.dump, "write the intermediates (support, consistent, records, grid, prior, dense_raw, disparity)");
+  add_pipeline_options(m, o.pipe, p);
+
+  // ---- eval-set ----
+  EvalSetOptions es;
+  auto* es_cmd = app.add_subcommand(
+      "eval-set", "run and evaluate every pair of a dataset directory (manifest pairs.txt, KITTI or Middlebury layout)");
+  es_cmd->add_option("DIR", es.dir, "dataset directory")->required();
+  es_cmd->add_option("--manifest", es.manifest, "pair list: lines 'NAME LEFT RIGHT GT GT_SCALE D|auto', paths relative to DIR");
+  es_cmd->add_option("--gt-scale", es.gt_scale, "GT value per pixel of disparity for every pair (Middlebury layout: required)");
+  es_cmd->add_option("--disparities", es.disparities, "D for every pair (default: the manifest's, else from the GT)");
+  es_cmd->add_option("--threads", es.threads, "pairs run in parallel, one thread each (0 = all cores)")->capture_default_str();
+  es_cmd->add_option("--csv", es.csv, "write the per-pair table and the mean as CSV");
+  es_cmd->add_option("--json", es.json_out, "write the per-pair results and the mean as JSON");
+  add_pipeline_options(es_cmd, es.pipe, p);
 
   // ---- eval ----
   std::string e_disp, e_gt;
@@ -321,6 +509,7 @@ int main(int argc, char** argv) {
   }
   try {
     if (*m) return run_match(o, p);
+    if (*es_cmd) return run_eval_set(es, p);
     if (*e) return run_eval(e_disp, e_gt, e_scale, e_json, e_opt);
     if (*s) return run_synth(s_out, s_w, s_h, s_seed);
   } catch (const std::exception& err) {

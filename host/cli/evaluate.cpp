@@ -64,7 +64,10 @@ EvalResult evaluate(const Image<float>& disp, const Image<float>& gt, const Eval
     ++r.gt_pixels;
     if (d >= 0) {
       ++r.gt_with_estimate;
-      r.abs_error_sum += std::fabs(d - g);
+      const double e = std::fabs(d - g);
+      r.abs_error_sum += e;
+      r.bad1_estimated += e > 1.0;
+      r.bad2_estimated += e > 2.0;
       if (kitti_bad(d, g)) ++r.bad_estimated;
     }
     const float f = filled.px[i];

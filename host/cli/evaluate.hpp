@@ -15,12 +15,17 @@ struct EvalResult {
   long long gt_with_estimate = 0;
   long long bad_estimated = 0;   // bad among gt_with_estimate
   long long bad_interpolated = 0;  // bad among gt_pixels after interpolation
+  long long bad1_estimated = 0;  // |d - gt| > 1 among gt_with_estimate
+  long long bad2_estimated = 0;  // |d - gt| > 2 among gt_with_estimate
   double abs_error_sum = 0;      // over gt_with_estimate
 
   double density_pct() const { return pixels ? 100.0 * estimates / pixels : 0; }
   double error_estimated_pct() const { return gt_with_estimate ? 100.0 * bad_estimated / gt_with_estimate : 0; }
   double error_interpolated_pct() const { return gt_pixels ? 100.0 * bad_interpolated / gt_pixels : 0; }
   double mae() const { return gt_with_estimate ? abs_error_sum / gt_with_estimate : 0; }
+  // Middlebury-style bad-1 / bad-2 over the pixels with an estimate.
+  double bad1_pct() const { return gt_with_estimate ? 100.0 * bad1_estimated / gt_with_estimate : 0; }
+  double bad2_pct() const { return gt_with_estimate ? 100.0 * bad2_estimated / gt_with_estimate : 0; }
 };
 
 // KITTI devkit: bad iff |d - gt| > 3 and |d - gt| > 0.05 gt (strict).

@@ -34,11 +34,14 @@ struct Frame {
   DenseResult run(const DenseParams& p) const { return dense_match(cl, cr, fb, grid, p); }
 };
 
+// SPEC §9 alone: sub-pixel refinement and the median off.
 DenseParams params(bool lr, int grid_size = 20) {
   DenseParams p;
   p.disp_num = 64;
   p.grid_size = grid_size;
   p.lr_en = lr;
+  p.subpixel_en = false;
+  p.median = 0;
   return p;
 }
 
@@ -258,4 +261,90 @@ TEST_CASE("dense: size mismatches are rejected", "[dense]") {
   p = params(true, 4);
   p.window = 7;
   CHECK_THROWS_AS(dense_match(f.cl, f.cr, f.fb, f.grid, p), std::invalid_argument);
+}
+
+TEST_CASE("sub-pixel offset: the parabola vertex in sixteenths, rounded half up, clamped", "[dense][subpixel]") {
+  CHECK(subpixel_offset(kNoCost, 3, 7) == 0);
+  CHECK(subpixel_offset(7, 3, kNoCost) == 0);
+  CHECK(subpixel_offset(7, 3, 7) == 0);          // symmetric
+  CHECK(subpixel_offset(13, 3, 5) == 5);         // a 10, b 2: 8 * 8 / 12 = 5.33
+  CHECK(subpixel_offset(5, 3, 13) == -5);
+  CHECK(subpixel_offset(4, 3, 3 + 1) == 0);      // a = b = 1
+  CHECK(subpixel_offset(6, 3, 3) == 7);          // b = 0: +8 clamped to +7
+  CHECK(subpixel_offset(4, 3, 303) == -8);       // 8 * -299 / 301 = -7.95
+  // ties: 8 (a - b) / (a + b) = k + 1/2 rounds up: a 17, b 15 -> 0.5 -> 1;
+  // a 15, b 17 -> -0.5 -> 0; not ties: a 9, b 7 -> 1.0; a 3, b 13 -> -5.0.
+  CHECK(subpixel_offset(20, 3, 18) == 1);
+  CHECK(subpixel_offset(18, 3, 20) == 0);
+  CHECK(subpixel_offset(12, 3, 10) == 1);
+  CHECK(subpixel_offset(6, 3, 16) == -5);
+  // every case: the integer disparity stays (16 d + f + 8) >> 4 = d
+  for (int a = 1; a < 300; a += 7)
+    for (int b = 0; b < 300; b += 5) {
+      const int f = subpixel_offset(10 + a, 10, 10 + b);
+      REQUIRE(f >= -8);
+      REQUIRE(f <= 7);
+      REQUIRE(disp16_integer(static_cast<std::uint16_t>(16 * 20 + f)) == 20);
+    }
+}
+
+TEST_CASE("dense: sub-pixel refinement needs both neighbours as candidates; SUBPIXEL_EN", "[dense][subpixel]") {
+  Frame f(40, 20);
+  std::vector<int> c(30, 20);
+  c[6] = 12;
+  c[7] = 2;
+  c[8] = 4;  // a = 10, b = 2: offset 5
+  f.costs(30, c);
+  DenseParams p = params(false);
+  SECTION("mask holds 6..8") {
+    for (int d = 6; d <= 8; ++d) f.grid.set(1, 0, d);
+    CHECK(f.run(p).disp[kY * 40 + 30] == 7 * 16);  // SUBPIXEL_EN = 0
+    p.subpixel_en = true;
+    const DenseResult r = f.run(p);
+    CHECK(r.disp[kY * 40 + 30] == 7 * 16 + 5);
+    CHECK(r.left_raw.at(30, kY) == 7);  // dL stays the integer
+  }
+  SECTION("one neighbour missing: offset 0") {
+    f.grid.set(1, 0, 7);
+    f.grid.set(1, 0, 8);
+    p.subpixel_en = true;
+    CHECK(f.run(p).disp[kY * 40 + 30] == 7 * 16);
+  }
+  SECTION("d + 1 beyond DISP_NUM - 1: offset 0") {
+    for (int d = 6; d <= 8; ++d) f.grid.set(1, 0, d);
+    p.subpixel_en = true;
+    p.disp_num = 16;
+    c.assign(30, 20);
+    c[14] = 9;
+    c[15] = 1;
+    f.costs(30, c);
+    for (int d = 14; d <= 15; ++d) f.grid.set(1, 0, d);
+    CHECK(f.run(p).disp[kY * 40 + 30] == 15 * 16);
+  }
+}
+
+TEST_CASE("median: 3x3, invalid and outside pixels count as the lowest value", "[dense][median]") {
+  const std::uint16_t n = kDispInvalid;
+  // 4 x 3 frame
+  const std::vector<std::uint16_t> in = {
+      10, 20, 30, n,   //
+      40, 50, n,  n,   //
+      70, 80, 90, 100  //
+  };
+  const std::vector<std::uint16_t> out = median_filter(in, 4, 3, 3);
+  // (1, 1): {10, 20, 30, 40, 50, n, 70, 80, 90} -> sorted n,10,20,30,40,... -> 40
+  CHECK(out[1 * 4 + 1] == 40);
+  // (0, 0): 5 outside + {10, 20, 40, 50} -> 5th lowest is the 5th invalid: invalid
+  CHECK(out[0] == n);
+  // (2, 1): {20, 30, n, 50, n, n, 80, 90, 100} -> n,n,n,20,30,... -> 30
+  CHECK(out[1 * 4 + 2] == 30);
+  // (3, 2): outside 5 + {n, n, 90, 100} -> invalid
+  CHECK(out[2 * 4 + 3] == n);
+  // an invalid centre with enough valid neighbours is filled
+  CHECK(out[1 * 4 + 2] != n);
+  // d = 0 (word 0) is a valid value above invalid
+  const std::vector<std::uint16_t> zeros(9, 0);
+  CHECK(median_filter(zeros, 3, 3, 3)[4] == 0);
+  CHECK_THROWS_AS(median_filter(in, 4, 3, 5), std::invalid_argument);
+  CHECK_THROWS_AS(median_filter(in, 3, 3, 3), std::invalid_argument);
 }

@@ -4,6 +4,7 @@
 // deterministic.
 #include <catch2/catch.hpp>
 
+#include <algorithm>
 #include <climits>
 #include <cstdlib>
 #include <random>
@@ -56,8 +57,36 @@ SparseMap support_oracle(const CensusImage& cl, const CensusImage& cr, const Sup
   return s;
 }
 
+int floor_div(int a, int b) { return a / b - ((a % b != 0) && ((a < 0) != (b < 0))); }
+
+// The sub-pixel amendment (docs/spec-decisions.md), read literally: the
+// vertex 16 (c- - c+) / (2 (c- - 2 c + c+)) rounded half up, clamped to -8..7.
+int subpixel_oracle(int cm, int c, int cp) {
+  const int num = 16 * (cm - cp), den = 2 * (cm - 2 * c + cp);
+  return std::clamp(floor_div(2 * num + den, 2 * den), -8, 7);
+}
+
+// The median amendment, read literally: the 5th of the 9 values of the 3x3
+// window, invalid and outside pixels as -1 (below every word).
+std::vector<std::uint16_t> median_oracle(const std::vector<std::uint16_t>& d, int w, int h) {
+  std::vector<std::uint16_t> out(d.size());
+  for (int y = 0; y < h; ++y)
+    for (int x = 0; x < w; ++x) {
+      std::vector<int> v;
+      for (int j = -1; j <= 1; ++j)
+        for (int i = -1; i <= 1; ++i) {
+          const bool inside = x + i >= 0 && x + i < w && y + j >= 0 && y + j < h;
+          const std::uint16_t word = inside ? d[static_cast<std::size_t>(y + j) * w + x + i] : kDispInvalid;
+          v.push_back(word == kDispInvalid ? -1 : word);
+        }
+      std::sort(v.begin(), v.end());
+      out[static_cast<std::size_t>(y) * w + x] = v[4] < 0 ? kDispInvalid : static_cast<std::uint16_t>(v[4]);
+    }
+  return out;
+}
+
 // SPEC §9, read literally: candidates, E, dL, then dR per right pixel from
-// its own definition.
+// its own definition; then the sub-pixel and median amendments.
 DenseResult dense_oracle(const CensusImage& cl, const CensusImage& cr, const FrameBuffer& fb, const GridMasks& g,
                          const DenseParams& p) {
   const int w = cl.width(), h = cl.height(), rd = cl.radius();
@@ -97,9 +126,13 @@ DenseResult dense_oracle(const CensusImage& cl, const CensusImage& cr, const Fra
           }
         ok = dr >= 0 && std::abs(dr - dl) <= p.lr_thresh;
       }
-      if (ok) r.disp[static_cast<std::size_t>(y) * w + x] = static_cast<std::uint16_t>(16 * dl);
+      int f = 0;
+      if (p.subpixel_en && candidate(x, y, dl - 1) && candidate(x, y, dl + 1))
+        f = subpixel_oracle(energy(x, y, dl - 1), energy(x, y, dl), energy(x, y, dl + 1));
+      if (ok) r.disp[static_cast<std::size_t>(y) * w + x] = static_cast<std::uint16_t>(16 * dl + f);
     }
   }
+  if (p.median == 3) r.disp = median_oracle(r.disp, w, h);
   return r;
 }
 
@@ -176,7 +209,8 @@ TEST_CASE("dense: a shifted pair gives k where the mask or the prior holds k", "
             REQUIRE(hamming(cl.at(x, y), cr.at(x - dl, y), cl.words()) == 0);
           }
           ++total;
-          good += r.disp[static_cast<std::size_t>(y) * w + x] == 16 * k;
+          const std::uint16_t v = r.disp[static_cast<std::size_t>(y) * w + x];
+          good += v != kDispInvalid && disp16_integer(v) == k;
         }
       CHECK(good >= total * 95 / 100);
     }
@@ -224,7 +258,8 @@ TEST_CASE("dense_match equals a literal reading of SPEC §9", "[properties][dens
     const CensusImage cl = census_transform(pr.left, wd), cr = census_transform(pr.right, wd);
     for (int radius : {0, 2, 4})
       for (int lr : {0, 1})
-        for (int thr : {0, 1}) {
+        for (int thr : {0, 1})
+          for (int post : {0, 1, 2, 3}) {
           DenseParams p;
           p.window = wd;
           p.disp_num = 20;
@@ -233,7 +268,10 @@ TEST_CASE("dense_match equals a literal reading of SPEC §9", "[properties][dens
           p.lr_en = lr != 0;
           p.lr_thresh = thr;
           p.pen_out = 11;
-          INFO("Wd " << wd << " radius " << radius << " LR " << lr << " thresh " << thr);
+          p.subpixel_en = post & 1;
+          p.median = post & 2 ? 3 : 0;
+          INFO("Wd " << wd << " radius " << radius << " LR " << lr << " thresh " << thr << " SUBPIXEL_EN "
+                     << p.subpixel_en << " MEDIAN " << p.median);
           const DenseResult a = dense_match(cl, cr, fb, g, p);
           const DenseResult b = dense_oracle(cl, cr, fb, g, p);
           REQUIRE(a.left_raw == b.left_raw);
@@ -244,8 +282,12 @@ TEST_CASE("dense_match equals a literal reading of SPEC §9", "[properties][dens
             rejected += a.left_raw.px[i] != kNone && a.disp[i] == kDispInvalid;
           }
           CHECK(valid > 0);
-          if (lr && !thr) CHECK(rejected > 0);  // the check has something to do here
-        }
+          if (lr && !thr && !p.median) CHECK(rejected > 0);  // the check has something to do here
+          int fractional = 0;
+          for (auto v : a.disp) fractional += v != kDispInvalid && v % 16 != 0;
+          if (p.subpixel_en) CHECK(fractional > 0);
+          else CHECK(fractional == 0);
+          }
   }
 }
 
@@ -325,7 +367,8 @@ TEST_CASE("run_pipeline in grid-only mode: deterministic, stages consistent, shi
   for (int y = 2; y < h - 2; ++y)
     for (int x = 2 + k; x < w - 2; ++x) {
       ++total;
-      good += a.dense.disp[static_cast<std::size_t>(y) * w + x] == 16 * k;
+      const std::uint16_t v = a.dense.disp[static_cast<std::size_t>(y) * w + x];
+      good += v != kDispInvalid && disp16_integer(v) == k;
     }
   CHECK(good >= total * 95 / 100);
 

@@ -43,6 +43,8 @@ package elas_regmap_pkg;
   localparam int unsigned REG_PEN_OUT        = 'h088;
   localparam int unsigned REG_LR_EN          = 'h08C;
   localparam int unsigned REG_LR_THRESH      = 'h090;
+  localparam int unsigned REG_SUBPIXEL_EN    = 'h094;  // bit 0: parabola sub-pixel offset
+  localparam int unsigned REG_MEDIAN         = 'h098;  // 0 = off, 3 = 3x3 median of the output
   localparam int unsigned REG_PEN0           = 'h0A0;  // PEN[i] at REG_PEN0 + 4 i, i = 0..7
 
   // ---- values ----------------------------------------------------------

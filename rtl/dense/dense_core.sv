@@ -13,8 +13,11 @@
 //   Sh-1     grid mask read, prior (delayed through block RAM), dmax
 //   Se=Sh+1  penalised cost per lane (dense_cost)
 //   Se..St   argmin, ties to the smallest d (min_tree, Lt steps)
+//   St..     sub-pixel offset (dense_subpixel, Ls steps; SUBPIXEL_EN)
 //   Se       LR accumulators; left result delayed to Sr = Se + D + 1
-//   Sr+1     LR verdict, DISP16 pushed into the output skid buffer
+//   Sr+1     LR verdict, DISP16 pushed into the output skid buffer, or into
+//            the 3x3 median (dense_median, MEDIAN = 3), which pushes the
+//            centre W + 1 + Lm steps later
 //
 // start_i with a configuration outside SPEC §10 pulses err_config_o and
 // does not start. Error pulses: err_short/long (pixel), err_short/long_grid.
@@ -41,6 +44,8 @@ module dense_core #(
   input  logic [7:0]  pen_out_i,
   input  logic        lr_en_i,
   input  logic [7:0]  lr_thresh_i,
+  input  logic        subpixel_en_i,
+  input  logic [7:0]  median_i,         // 0 = off, 3 = 3x3
   // streams
   input  logic        s_axis_pix_tvalid,
   output logic        s_axis_pix_tready,
@@ -83,7 +88,9 @@ module dense_core #(
   localparam int unsigned Lp        = 1 + $clog2(Bits);
   localparam int unsigned Sh        = 3 + Lp;
   localparam int unsigned Lt        = $clog2(NumDisp);            // min_tree, 1 level per stage
-  localparam int unsigned DlDelay   = NumDisp - Lt;               // dense_delay_ram offset: St -> Sr
+  localparam int unsigned Ls        = 10;                         // dense_subpixel latency
+  localparam int unsigned DlDelay   = NumDisp - Lt - Ls;          // dense_delay_ram offset: St + Ls -> Sr
+  localparam int unsigned ValWidth  = DispWidth + 4;              // 16 d + f
   localparam int unsigned DlDepth   = 1 << $clog2(DlDelay + 1);
   localparam int unsigned PriorDepth = 1 << $clog2(Rd * MaxWidth + Rd + Sh);
   localparam int unsigned PriorAddr  = $clog2(PriorDepth);
@@ -100,7 +107,7 @@ module dense_core #(
   logic [2:0]           radius_q;
   logic [63:0]          pen_q;
   logic [7:0]           pen_out_q, lr_thresh_q;
-  logic                 lr_en_q;
+  logic                 lr_en_q, subpixel_en_q, median_en_q;
   logic [PriorAddr-1:0] prior_delay_q;
   // Centre positions where a row/column flag changes (the step after).
   logic [DimWidth-1:0]        col_iend_q;      // W - rd - 1
@@ -114,7 +121,8 @@ module dense_core #(
                   disp_num_i >= 16'd16 && disp_num_i <= 16'(NumDisp) &&
                   grid_size_i >= 8'd4 && grid_size_i <= 8'd64 &&
                   32'(width_i) <= 32'(MaxGridCols) * 32'(grid_size_i) &&
-                  plane_radius_i <= 8'(MaxPlaneRadius);
+                  plane_radius_i <= 8'(MaxPlaneRadius) &&
+                  (median_i == 8'd0 || median_i == 8'd3);
 
   logic busy_q, run_q;
   assign go           = start_q && cfg_ok_q;
@@ -144,6 +152,8 @@ module dense_core #(
       pen_out_q      <= pen_out_i;
       lr_en_q        <= lr_en_i;
       lr_thresh_q    <= lr_thresh_i;
+      subpixel_en_q  <= subpixel_en_i;
+      median_en_q    <= median_i == 8'd3;
       prior_delay_q  <= PriorAddr'(32'(Rd) * 32'(width_i) + 32'(Rd + Sh - 3));
       col_iend_q     <= DimWidth'(width_i - 16'(Rd + 1));
       row_iend_q     <= PosWidth'(height_i - 16'(Rd + 1));
@@ -406,21 +416,35 @@ module dense_core #(
     .tap_valid_o(tap_valid_unused), .tap_min_o(tap_min_unused)
   );
 
-  // Left result delayed to Sr: {valid, dL, emit, last}.
-  logic [DispWidth+2:0] dl_r;
-  dense_delay_ram #(.Width(DispWidth + 3), .Depth(DlDepth)) u_dl_delay (
+  // ---- sub-pixel offset: 16 dL + f ---------------------------------------------
+  logic [ValWidth-1:0]  sp_value;
+  logic [CostWidth-1:0] sp_min;
+  logic [DispWidth-1:0] sp_idx;
+  logic [1:0]           sp_side;
+  dense_subpixel #(.NumDisp(NumDisp), .CostWidth(CostWidth), .MaxCost(MaxCost), .CostDelay(Lt),
+                   .UserWidth(2)) u_subpixel (
+    .clk_i, .en_i(adv), .enable_i(subpixel_en_q), .cost_i(cost),
+    .min_i(tree_min), .idx_i(tree_idx), .user_i(tree_side),
+    .value_o(sp_value), .min_o(sp_min), .idx_o(sp_idx), .user_o(sp_side)
+  );
+
+  // Left result delayed to Sr: {valid, dL, emit, last, 16 dL + f}.
+  localparam int unsigned DlWidth = DispWidth + 3 + ValWidth;
+  logic [DlWidth-1:0] dl_r;
+  dense_delay_ram #(.Width(DlWidth), .Depth(DlDepth)) u_dl_delay (
     .clk_i, .en_i(adv), .delay_i($clog2(DlDepth)'(DlDelay)),
-    .data_i({tree_min <= CostWidth'(MaxCost), tree_idx, tree_side}), .data_o(dl_r)
+    .data_i({sp_min <= CostWidth'(MaxCost), sp_idx, sp_side, sp_value}), .data_o(dl_r)
   );
 
   // ---- left-right check ----------------------------------------------------------
   logic                 lr_ok;
-  logic [DispWidth-1:0] lr_disp;
+  logic [DispWidth-1:0] lr_disp_unused;   // the value carries it
   logic [1:0]           lr_side;
-  dense_lr_check #(.NumDisp(NumDisp), .CostWidth(CostWidth), .MaxCost(MaxCost), .UserWidth(2)) u_lr (
+  logic [ValWidth-1:0]  lr_value;
+  dense_lr_check #(.NumDisp(NumDisp), .CostWidth(CostWidth), .MaxCost(MaxCost), .UserWidth(2 + ValWidth)) u_lr (
     .clk_i, .en_i(adv), .lr_en_i(lr_en_q), .lr_thresh_i(lr_thresh_q), .cost_i(cost),
-    .dl_valid_i(dl_r[DispWidth+2]), .dl_i(dl_r[DispWidth+1:2]), .user_i(dl_r[1:0]),
-    .ok_o(lr_ok), .disp_o(lr_disp), .user_o(lr_side)
+    .dl_valid_i(dl_r[DlWidth-1]), .dl_i(dl_r[DlWidth-2 -: DispWidth]), .user_i(dl_r[ValWidth+1:0]),
+    .ok_o(lr_ok), .disp_o(lr_disp_unused), .user_o({lr_side, lr_value})
   );
 
   // The delay RAM and the un-reset stages hold stale beats after reset.
@@ -432,12 +456,21 @@ module dense_core #(
     else if (adv && !warm) warm_q <= warm_q + 1'b1;
   end
 
+  // ---- median (MEDIAN = 3) -----------------------------------------------------------
+  logic        med_emit, med_last;
+  logic [15:0] med_word;
+  dense_median #(.MaxWidth(MaxWidth), .DispWidth(DispWidth), .DimWidth(DimWidth)) u_median (
+    .clk_i, .rst_ni, .start_i(go), .width_i(DimWidth'(width_i)), .height_i(DimWidth'(height_i)),
+    .en_i(adv), .in_emit_i(warm && lr_side[1]), .in_ok_i(lr_ok), .in_value_i(lr_value),
+    .out_emit_o(med_emit), .out_last_o(med_last), .out_word_o(med_word)
+  );
+
   // ---- output --------------------------------------------------------------------
   logic        push, out_last;
   logic [15:0] out_word;
-  assign push     = adv && warm && lr_side[1];
-  assign out_last = lr_side[0];
-  assign out_word = lr_ok ? 16'({lr_disp, 4'b0000}) : 16'hFFFF;
+  assign push     = adv && warm && (median_en_q ? med_emit : lr_side[1]);
+  assign out_last = median_en_q ? med_last : lr_side[0];
+  assign out_word = median_en_q ? med_word : lr_ok ? 16'(lr_value) : 16'hFFFF;
 
   axis_skid_buffer #(.DataWidth(17)) u_out_skid (
     .clk_i, .rst_ni,
@@ -473,7 +506,7 @@ module dense_core #(
     .clk_i, .rst_ni, .clear_i(go), .inc_i(busy_q && m_axis_disp_tvalid && !m_axis_disp_tready),
     .count_o(out_stalls_o));
   event_counter #(.Width(CntWidth)) u_points (
-    .clk_i, .rst_ni, .clear_i(go), .inc_i(push && lr_ok), .count_o(points_o));
+    .clk_i, .rst_ni, .clear_i(go), .inc_i(push && out_word != 16'hFFFF), .count_o(points_o));
   event_counter #(.Width(CntWidth)) u_frames (
     .clk_i, .rst_ni, .clear_i(1'b0), .inc_i(frame_end), .count_o(frames_o));
 

@@ -5,7 +5,8 @@
 // Parameters: MaxWidth (power of two), MaxHeight, NumDisp (D), DenseWindow
 //             (odd, 3..9), MaxGridCols (cells per row the grid buffer
 //             holds), MaxPlaneRadius (<= 7).
-// Registers hold 16 bits (WIDTH, HEIGHT, DISP_NUM) or 8 bits (the others);
+// Registers hold 16 bits (WIDTH, HEIGHT, DISP_NUM), 1 bit (LR_EN,
+// SUBPIXEL_EN) or 8 bits (the others);
 // higher bits of a write are ignored and read back as 0. docs/registers.md.
 module elas_dense #(
   parameter int unsigned MaxWidth       = 2048,
@@ -82,7 +83,8 @@ module elas_dense #(
 
   logic [15:0] width_q, height_q, disp_num_q;
   logic [7:0]  grid_size_q, radius_q, pen_out_q, lr_thresh_q;
-  logic        lr_en_q;
+  logic        lr_en_q, subpixel_en_q;
+  logic [7:0]  median_q;
   logic [63:0] pen_q;
   logic [6:1]  status_q;
   logic [6:0]  irq_en_q;
@@ -107,6 +109,8 @@ module elas_dense #(
       radius_q    <= 8'd4;
       lr_en_q     <= 1'b1;
       lr_thresh_q <= '0;
+      subpixel_en_q <= 1'b1;
+      median_q    <= 8'd3;
       pen_out_q   <= reward(0);
       for (int i = 0; i < 8; i++) pen_q[8*i +: 8] <= reward(0) - reward(i);
       status_q    <= '0;
@@ -126,6 +130,8 @@ module elas_dense #(
           8'(elas_regmap_pkg::REG_PEN_OUT):      pen_out_q   <= wr_data[7:0];
           8'(elas_regmap_pkg::REG_LR_EN):        lr_en_q     <= wr_data[0];
           8'(elas_regmap_pkg::REG_LR_THRESH):    lr_thresh_q <= wr_data[7:0];
+          8'(elas_regmap_pkg::REG_SUBPIXEL_EN):  subpixel_en_q <= wr_data[0];
+          8'(elas_regmap_pkg::REG_MEDIAN):       median_q    <= wr_data[7:0];
           default: ;
         endcase
         for (int i = 0; i < 8; i++)
@@ -164,6 +170,8 @@ module elas_dense #(
       8'(elas_regmap_pkg::REG_PEN_OUT):      rd_data = 32'(pen_out_q);
       8'(elas_regmap_pkg::REG_LR_EN):        rd_data = 32'(lr_en_q);
       8'(elas_regmap_pkg::REG_LR_THRESH):    rd_data = 32'(lr_thresh_q);
+      8'(elas_regmap_pkg::REG_SUBPIXEL_EN):  rd_data = 32'(subpixel_en_q);
+      8'(elas_regmap_pkg::REG_MEDIAN):       rd_data = 32'(median_q);
       default: begin
         for (int i = 0; i < 8; i++)
           if (rd_addr == 8'(elas_regmap_pkg::REG_PEN0 + 4 * i)) rd_data = 32'(pen_q[8*i +: 8]);
@@ -184,7 +192,7 @@ module elas_dense #(
     .clk_i, .rst_ni,
     .start_i(start), .width_i(width_q), .height_i(height_q), .disp_num_i(disp_num_q),
     .grid_size_i(grid_size_q), .plane_radius_i(radius_q), .pen_i(pen_q), .pen_out_i(pen_out_q),
-    .lr_en_i(lr_en_q), .lr_thresh_i(lr_thresh_q),
+    .lr_en_i(lr_en_q), .lr_thresh_i(lr_thresh_q), .subpixel_en_i(subpixel_en_q), .median_i(median_q),
     .s_axis_pix_tvalid, .s_axis_pix_tready, .s_axis_pix_tdata, .s_axis_pix_tlast,
     .s_axis_grid_tvalid, .s_axis_grid_tready, .s_axis_grid_tdata, .s_axis_grid_tlast,
     .m_axis_disp_tvalid, .m_axis_disp_tready, .m_axis_disp_tdata, .m_axis_disp_tlast,

@@ -8,7 +8,9 @@ set(C ${ELAS_RTL_DIR}/common)
 set(ELAS_DENSE_RTL
   ${C}/axil_slave.sv ${C}/axis_skid_buffer.sv ${C}/line_buffer.sv ${C}/window_regs.sv ${C}/census.sv
   ${C}/dsp_alu48.sv ${C}/simd_add.sv ${C}/xor_full_adder.sv ${C}/popcount_array.sv ${C}/min_tree.sv ${C}/event_counter.sv
+  ${C}/median3x3.sv
   ${D}/dense_delay_ram.sv ${D}/dense_grid_buffer.sv ${D}/dense_cost.sv ${D}/dense_lr_check.sv
+  ${D}/dense_subpixel.sv ${D}/dense_median.sv
   ${D}/dense_core.sv ${D}/elas_dense.sv)
 
 add_library(elas_vdense STATIC ${CMAKE_CURRENT_SOURCE_DIR}/dense_models.cpp)

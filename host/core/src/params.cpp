@@ -63,6 +63,8 @@ void validate(const DenseParams& p, const SynthParams& s) {
   for (int i = 0; i < 8; ++i) require_range(("PEN[" + std::to_string(i) + "]").c_str(), p.pen[i], 0, 255);
   require_range("PEN_OUT", p.pen_out, 0, 255);
   require_range("LR_THRESH", p.lr_thresh, 0, 255);
+  if (p.median != 0 && p.median != 3)
+    throw ParamError("MEDIAN = " + std::to_string(p.median) + " must be 0 (off) or 3 (3x3)");
 }
 
 void validate(const HostParams& p) {

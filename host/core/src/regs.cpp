@@ -34,6 +34,8 @@ std::vector<RegWrite> dense_registers(int width, int height, const DenseParams& 
       {r::REG_PEN_OUT, u(p.pen_out), "PEN_OUT"},
       {r::REG_LR_EN, p.lr_en ? 1u : 0u, "LR_EN"},
       {r::REG_LR_THRESH, u(p.lr_thresh), "LR_THRESH"},
+      {r::REG_SUBPIXEL_EN, p.subpixel_en ? 1u : 0u, "SUBPIXEL_EN"},
+      {r::REG_MEDIAN, u(p.median), "MEDIAN"},
   };
   static const char* const kPenNames[8] = {"PEN0", "PEN1", "PEN2", "PEN3", "PEN4", "PEN5", "PEN6", "PEN7"};
   for (int i = 0; i < 8; ++i) w.push_back({r::REG_PEN0 + 4u * u(i), u(p.pen[static_cast<std::size_t>(i)]), kPenNames[i]});

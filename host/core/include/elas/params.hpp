@@ -57,6 +57,9 @@ struct DenseParams {
   int pen_out = 16;        // 8 bits
   bool lr_en = true;
   int lr_thresh = 0;
+  // Post-processing stages of the core (docs/spec-decisions.md, amendments).
+  bool subpixel_en = true;  // SUBPIXEL_EN: parabola offset in the 4 fraction bits
+  int median = 3;           // MEDIAN: 0 = off, 3 = 3x3 median of the output
 };
 
 // Host-side options (H1, H2, H4).
