@@ -457,11 +457,13 @@ module dense_core #(
   end
 
   // ---- median (MEDIAN = 3) -----------------------------------------------------------
+  // It sees only the frames it filters: a frame without it would leave its
+  // window flags mid-frame for the next one.
   logic        med_emit, med_last;
   logic [15:0] med_word;
   dense_median #(.MaxWidth(MaxWidth), .DispWidth(DispWidth), .DimWidth(DimWidth)) u_median (
     .clk_i, .rst_ni, .start_i(go), .width_i(DimWidth'(width_i)), .height_i(DimWidth'(height_i)),
-    .en_i(adv), .in_emit_i(warm && lr_side[1]), .in_ok_i(lr_ok), .in_value_i(lr_value),
+    .en_i(adv), .in_emit_i(warm && median_en_q && lr_side[1]), .in_ok_i(lr_ok), .in_value_i(lr_value),
     .out_emit_o(med_emit), .out_last_o(med_last), .out_word_o(med_word)
   );
 

@@ -119,7 +119,8 @@ int bench_support(const Args& a) {
 
 #ifdef ELAS_HAVE_DENSE
 // The random pair with a prior plane at d = 8 everywhere and masks d = 7..9
-// in every cell (SPEC defaults otherwise, D = DISP_NUM = 128).
+// in every cell (defaults otherwise, D = DISP_NUM = 128; --median and
+// --no-subpixel set MEDIAN and SUBPIXEL_EN).
 int bench_dense(const Args& a) {
   const int w = a.integer("width", 640), h = a.integer("height", 480);
   if (w < 5 || w > 2048 || h < 5 || h > 2047) throw std::invalid_argument("dense: 5 <= W <= 2048, 5 <= H <= 2047");
@@ -133,6 +134,9 @@ int bench_dense(const Args& a) {
   for (int gy = 0; gy < f.grid.rows(); ++gy)
     for (int gx = 0; gx < f.grid.cols(); ++gx)
       for (int d = 7; d <= 9; ++d) f.grid.set(gx, gy, d);
+  f.params.subpixel_en = !a.flag("no-subpixel");
+  f.params.median = a.integer("median", f.params.median);
+  elas::validate(f.params, elas::SynthParams{});
   elas::verif::DenseBench<Velas_dense128> tb(1);
   tb.configure(w, h, f.params);
   const auto t0 = std::chrono::steady_clock::now();
@@ -159,7 +163,7 @@ const Command kCommands[] = {
     {"support", "support --width W --height H [--json] [--seed N] [--check]", bench_support},
 #endif
 #ifdef ELAS_HAVE_DENSE
-    {"dense", "dense --width W --height H [--json] [--seed N] [--check]", bench_dense},
+    {"dense", "dense --width W --height H [--median 0|3] [--no-subpixel] [--json] [--seed N] [--check]", bench_dense},
 #endif
     {nullptr, nullptr, nullptr},
 };

@@ -148,6 +148,8 @@ class FrameGen {
     }
     p.lr_en = coin(0.7);
     p.lr_thresh = uniform(0, 2);
+    p.subpixel_en = coin(0.7);
+    p.median = coin(0.5) ? 3 : 0;
     return p;
   }
 

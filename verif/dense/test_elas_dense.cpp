@@ -34,7 +34,8 @@ std::string describe(const DenseFrame& f) {
   const DenseParams& p = f.params;
   return std::to_string(f.width) + "x" + std::to_string(f.height) + " DISP_NUM " + std::to_string(p.disp_num) +
          " G " + std::to_string(p.grid_size) + " R " + std::to_string(p.plane_radius) + " PEN_OUT " +
-         std::to_string(p.pen_out) + " LR " + std::to_string(p.lr_en) + "/" + std::to_string(p.lr_thresh);
+         std::to_string(p.pen_out) + " LR " + std::to_string(p.lr_en) + "/" + std::to_string(p.lr_thresh) +
+         " SUBPIXEL_EN " + std::to_string(p.subpixel_en) + " MEDIAN " + std::to_string(p.median);
 }
 
 // First mismatch, for a readable failure.
@@ -109,7 +110,14 @@ TEST_CASE("elas_dense registers: identity, parameters, defaults, W1C", "[dense]"
   for (int i = 0; i < 8; ++i) CHECK(tb.read(r::REG_PEN0 + 4u * i) == static_cast<std::uint32_t>(def.pen[i]));
   CHECK(tb.read(r::REG_LR_EN) == 1);
   CHECK(tb.read(r::REG_LR_THRESH) == 0);
+  const DenseParams dp;
+  CHECK(tb.read(r::REG_SUBPIXEL_EN) == (dp.subpixel_en ? 1u : 0u));
+  CHECK(tb.read(r::REG_MEDIAN) == static_cast<std::uint32_t>(dp.median));
   CHECK(tb.read(r::REG_STATUS) == 0);
+  tb.write(r::REG_SUBPIXEL_EN, 0xFE);  // one bit stored
+  CHECK(tb.read(r::REG_SUBPIXEL_EN) == 0);
+  tb.write(r::REG_MEDIAN, 0x105);      // eight bits stored
+  CHECK(tb.read(r::REG_MEDIAN) == 5);
   // Read back what was written; STATUS bits are W1C and drive the interrupt.
   tb.write(r::REG_PEN0 + 12, 0xA5);
   CHECK(tb.read(r::REG_PEN0 + 12) == 0xA5);
@@ -166,8 +174,10 @@ TEST_CASE("elas_dense D=64: START while busy is queued and takes the new registe
 TEST_CASE("elas_dense D=64: throughput and cycle bound without stalls", "[dense]") {
   DenseBench<Velas_dense64> tb(3);
   FrameGen gen(30, 64);
-  for (const auto& wh : {std::pair<int, int>{96, 40}, {300, 12}, {17, 60}}) {
+  int k = 0;
+  for (const auto& wh : {std::pair<int, int>{96, 40}, {300, 12}, {17, 60}, {96, 40}, {300, 12}, {17, 60}}) {
     DenseFrame f = gen.random_frame(wh.first, wh.second, kMaxGridCols64);
+    f.params.median = k++ < 3 ? 3 : 0;  // the median stays inside the SPEC §10 bound
     const auto want = reference_disp(f);
     // The grid stream at a third of the pixel rate still keeps up.
     tb.set_rates(1, 0.35, 1);
@@ -256,19 +266,21 @@ TEST_CASE("elas_dense D=64: invalid configurations are refused", "[dense]") {
   FrameGen gen(60, 64);
   struct Bad {
     const char* what;
-    int w, h, disp_num, grid_size, radius;
+    int w, h, disp_num, grid_size, radius, median;
   };
-  const Bad bad[] = {{"W below window", 4, 20, 64, 20, 4},    {"H below window", 30, 4, 64, 20, 4},
-                     {"W above max", 513, 20, 64, 20, 4},     {"H above max", 30, 512, 64, 20, 4},
-                     {"DISP_NUM < 16", 30, 20, 15, 20, 4},    {"DISP_NUM > D", 30, 20, 65, 20, 4},
-                     {"GRID_SIZE < 4", 30, 20, 64, 3, 4},     {"GRID_SIZE > 64", 30, 20, 64, 65, 4},
-                     {"PLANE_RADIUS > 7", 30, 20, 64, 20, 8}, {"65 cells > MaxGridCols", 257, 20, 64, 4, 4}};
+  const Bad bad[] = {{"W below window", 4, 20, 64, 20, 4, 3},    {"H below window", 30, 4, 64, 20, 4, 0},
+                     {"W above max", 513, 20, 64, 20, 4, 3},     {"H above max", 30, 512, 64, 20, 4, 3},
+                     {"DISP_NUM < 16", 30, 20, 15, 20, 4, 3},    {"DISP_NUM > D", 30, 20, 65, 20, 4, 3},
+                     {"GRID_SIZE < 4", 30, 20, 64, 3, 4, 3},     {"GRID_SIZE > 64", 30, 20, 64, 65, 4, 0},
+                     {"PLANE_RADIUS > 7", 30, 20, 64, 20, 8, 3}, {"65 cells > MaxGridCols", 257, 20, 64, 4, 4, 3},
+                     {"MEDIAN 1", 30, 20, 64, 20, 4, 1},         {"MEDIAN 5", 30, 20, 64, 20, 4, 5}};
   for (const Bad& b : bad) {
     INFO(b.what);
     DenseParams p;
     p.disp_num = b.disp_num;
     p.grid_size = b.grid_size;
     p.plane_radius = b.radius;
+    p.median = b.median;
     tb.configure(b.w, b.h, p);
     tb.write(r::REG_CTRL, r::CTRL_START);
     tb.sim().step(50);
@@ -288,6 +300,33 @@ TEST_CASE("elas_dense D=64: invalid configurations are refused", "[dense]") {
   g.params.plane_radius = 7;
   check_frame(tb, g);
   check_frame(tb, gen.random_frame(40, 16, kMaxGridCols64));
+}
+
+// Sub-pixel refinement and the median off: the words are SPEC §9's 16 dL (the
+// model's dense_oracle test shows that this model path is the literal SPEC),
+// and the frame takes exactly the cycles it took before the two stages.
+TEST_CASE("elas_dense D=64: SUBPIXEL_EN = 0, MEDIAN = 0 give integer words as before", "[dense]") {
+  DenseBench<Velas_dense64> tb(12);
+  FrameGen gen(120, 64);
+  for (int i = 0; i < 6; ++i) {
+    DenseFrame f = gen.random_frame(gen.uniform(20, 80), gen.uniform(6, 24), kMaxGridCols64);
+    f.params.subpixel_en = false;
+    f.params.median = 0;
+    tb.set_rates(1, 1, 1);
+    const auto want = reference_disp(f);
+    const DenseRun got = tb.run(f);
+    INFO(describe(f));
+    REQUIRE(got.disp == want);
+    for (auto v : got.disp) REQUIRE((v == kDispInvalid || v % 16 == 0));
+    // W*H + rd*W + rd + Sr + 3 cycles, Sr = Se + D + 1, Se = 10 (Wd 5): docs/rtl-dense.md
+    CHECK(got.cycles == static_cast<std::uint32_t>(f.width * f.height + 2 * f.width + 2 + (10 + 64 + 1) + 3));
+    // Both stages on: the words of the model, the median's output W + 12 steps later.
+    f.params.subpixel_en = true;
+    f.params.median = 3;
+    const DenseRun on = tb.run(f);
+    REQUIRE(on.disp == reference_disp(f));
+    CHECK(on.cycles == got.cycles + static_cast<std::uint32_t>(f.width) + 12);
+  }
 }
 
 TEST_CASE("elas_dense D=64: synthetic scene with the reference pipeline's prior and masks", "[dense]") {

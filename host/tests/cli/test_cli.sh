@@ -42,6 +42,10 @@ expect_fail pen-count "--pen takes 8" -- "$elas" match "$L" "$R" -o "$work/out.p
 expect_fail m2-excl "M2_EXCL" -- "$elas" match "$L" "$R" -o "$work/out.png" --m2-excl 3
 expect_fail unknown-option "unknown|extras|not expected" -- "$elas" match "$L" "$R" -o "$work/out.png" --frobnicate
 expect_fail eval-missing "nope.png.*no such file" -- "$elas" eval "$work/nope.png" "$work/syn/gt.png"
+expect_fail median-size "MEDIAN" -- "$elas" match "$L" "$R" -o "$work/out.png" --median 5
+expect_fail speckle-form "--speckle" -- "$elas" match "$L" "$R" -o "$work/out.png" --speckle 100
+expect_fail speckle-size "--speckle" -- "$elas" match "$L" "$R" -o "$work/out.png" --speckle 0,1
+expect_fail gap-fill "--gap-fill" -- "$elas" match "$L" "$R" -o "$work/out.png" --gap-fill wide
 
 # Round trip: the synthetic scene is easy; a broken pipeline or evaluator
 # would miss these bounds by far.
@@ -65,6 +69,58 @@ if "$elas" match "$L" "$R" -o "$work/d.png" --disparities 32 --dump "$work/dump"
 else
   echo "FAIL match on the synthetic pair"; fails=$((fails+1))
 fi
+
+# Host post-processing: speckle removal only removes estimates, gap filling
+# only adds them, the KITTI background fill leaves none missing.
+density() { "$elas" eval "$1" "$work/syn/gt.png" --json | sed -n 's/.*"density_pct": \([0-9.]*\).*/\1/p'; }
+"$elas" match "$L" "$R" -o "$work/p0.png" --disparities 32 >/dev/null
+"$elas" match "$L" "$R" -o "$work/p1.png" --disparities 32 --speckle 200,1 >/dev/null
+"$elas" match "$L" "$R" -o "$work/p2.png" --disparities 32 --gap-fill 8 >/dev/null
+"$elas" match "$L" "$R" -o "$work/p3.png" --disparities 32 --gap-fill full >/dev/null
+d0=$(density "$work/p0.png"); d1=$(density "$work/p1.png"); d2=$(density "$work/p2.png"); d3=$(density "$work/p3.png")
+if awk -v a="$d0" -v b="$d1" -v c="$d2" -v d="$d3" 'BEGIN{exit !(b <= a && c > a && d == 100 && a < 100)}'; then
+  passes=$((passes+1))
+else echo "FAIL post-processing densities: none $d0, speckle $d1, gap-fill 8 $d2, full $d3"; fails=$((fails+1)); fi
+
+# eval-set over a KITTI layout of two synthetic pairs: a table row per pair
+# and the mean, CSV and JSON, the same figures with one and two workers.
+for i in 0 1; do
+  "$elas" synth --out "$work/ks$i" --width 120 --height 64 --seed $((i + 5)) >/dev/null
+  for sub in image_2 image_3 disp_noc_0; do mkdir -p "$work/kitti/$sub"; done
+  cp "$work/ks$i/left.png" "$work/kitti/image_2/00000${i}_10.png"
+  cp "$work/ks$i/right.png" "$work/kitti/image_3/00000${i}_10.png"
+  cp "$work/ks$i/gt.png" "$work/kitti/disp_noc_0/00000${i}_10.png"
+done
+if "$elas" eval-set "$work/kitti" --threads 1 --csv "$work/e1.csv" > "$work/t1.txt" 2>/dev/null &&
+   "$elas" eval-set "$work/kitti" --threads 2 --csv "$work/e2.csv" --json "$work/e2.json" > "$work/t2.txt" 2>/dev/null; then
+  rows=$(grep -cE '^00000[01]_10 ' "$work/t1.txt")
+  if [[ $rows -eq 2 ]] && grep -q '^mean (2)' "$work/t1.txt" && [[ $(wc -l < "$work/e1.csv") -eq 4 ]] &&
+     diff <(cut -d, -f1-10 "$work/e1.csv") <(cut -d, -f1-10 "$work/e2.csv") >/dev/null &&
+     grep -q '"mean"' "$work/e2.json" && grep -q '"bad1_pct"' "$work/e2.json"; then
+    passes=$((passes+1))
+  else echo "FAIL eval-set table/CSV/JSON"; cat "$work/t1.txt"; fails=$((fails+1)); fi
+  # the synthetic pairs are easy: a broken run or table would miss by far
+  if awk -F, '$1 == "mean" { exit !($5 < 5 && $7 > 50) }' "$work/e1.csv"; then passes=$((passes+1))
+  else echo "FAIL eval-set accuracy: $(tail -1 "$work/e1.csv")"; fails=$((fails+1)); fi
+else
+  echo "FAIL eval-set on the KITTI layout"; fails=$((fails+1))
+fi
+# A manifest names the pairs (here the same two, D given); a Middlebury
+# layout needs --gt-scale; bad manifests name the file and line.
+printf '# name left right gt scale D\na image_2/000000_10.png image_3/000000_10.png disp_noc_0/000000_10.png 256 32\n' \
+  > "$work/kitti/list.txt"
+if "$elas" eval-set "$work/kitti" --manifest "$work/kitti/list.txt" > "$work/t3.txt" 2>/dev/null &&
+   grep -qE '^a +120x64 +32 ' "$work/t3.txt"; then passes=$((passes+1))
+else echo "FAIL eval-set manifest"; cat "$work/t3.txt"; fails=$((fails+1)); fi
+mkdir -p "$work/mb/pair1"
+cp "$L" "$work/mb/pair1/im2.png"; cp "$R" "$work/mb/pair1/im6.png"; cp "$work/syn/gt.png" "$work/mb/pair1/disp2.png"
+expect_fail evalset-mb-scale "Middlebury layout.*--gt-scale" -- "$elas" eval-set "$work/mb"
+printf 'a image_2/000000_10.png image_3/000000_10.png disp_noc_0/000000_10.png 256\n' > "$work/bad.txt"
+expect_fail evalset-manifest "bad.txt:1:.*expected" -- "$elas" eval-set "$work/kitti" --manifest "$work/bad.txt"
+expect_fail evalset-nodir "nodir: no such directory" -- "$elas" eval-set "$work/nodir"
+if "$elas" eval-set "$work/mb" --gt-scale 256 --disparities 32 --csv "$work/mb.csv" >/dev/null 2>&1 &&
+   grep -q '^pair1,160,120,32,' "$work/mb.csv"; then passes=$((passes+1))
+else echo "FAIL eval-set Middlebury layout"; fails=$((fails+1)); fi
 
 echo "$passes passed, $fails failed"
 [[ $fails -eq 0 ]]

@@ -4,7 +4,10 @@
 # independent model's figures to the printed precision. With the prior they
 # depend on the Delaunay's tie-breaks, so they must land close.
 # Evaluation as the independent model did it: rows without any estimate are
-# not filled (--no-column-fill), d = 0 is no estimate (KITTI PNG).
+# not filled (--no-column-fill), d = 0 is no estimate (KITTI PNG). The
+# project's stages beyond SPEC §9 (sub-pixel offset, median) are switched off:
+# with them off the output is SPEC's bit for bit (`make eval` reports the
+# figures with the project's defaults).
 set -u
 elas=$1
 data=$2
@@ -17,7 +20,7 @@ fails=0; passes=0
 run() {
   local name=$1 d=$2 l=$3 r=$4 gt=$5 s=$6; shift 6
   "$elas" match "$data/$l" "$data/$r" -o "$work/$name.png" --disparities "$d" --gt "$data/$gt" \
-    --gt-scale "$s" --no-column-fill --threads 2 "$@" |
+    --gt-scale "$s" --no-column-fill --no-subpixel --median 0 --threads 2 "$@" |
     sed -n 's/^density \([0-9.]*\) %  error (estimated) \([0-9.]*\) %  error (interpolated) \([0-9.]*\) %.*/\1 \2 \3/p'
 }
 
