@@ -5,8 +5,10 @@ CMAKE_GEN ?= $(shell command -v ninja >/dev/null 2>&1 && echo "-G Ninja")
 ALOE      := /usr/share/doc/opencv-doc/examples/data
 DEMO_OUT  := out/demo
 ELAS      := $(BUILD)/bin/elas-soc
+DATASETS  ?= ../shared/datasets
+EVAL_OUT  := out/eval
 
-.PHONY: all deps configure build verilate test demo synth-estimate check-primitives lint cross clean
+.PHONY: all deps configure build verilate test demo eval synth-estimate check-primitives lint cross clean
 
 all: build
 
@@ -31,6 +33,14 @@ test: deps verilate
 demo: deps configure
 	cmake --build $(BUILD) -j $(JOBS) --target elas-soc
 	@scripts/demo.sh $(ELAS) $(DEMO_OUT)
+
+# Every development pair with the project's defaults: per-pair table, mean,
+# CSV and JSON (docs/spec-decisions.md, "Dataset evaluation").
+eval: deps configure
+	cmake --build $(BUILD) -j $(JOBS) --target elas-soc
+	@mkdir -p $(EVAL_OUT)
+	$(ELAS) eval-set $(DATASETS) --manifest scripts/dev-pairs.txt \
+	  --csv $(EVAL_OUT)/dev-pairs.csv --json $(EVAL_OUT)/dev-pairs.json
 
 synth-estimate:
 	@scripts/synth-estimate.sh $(BUILD)/synth

@@ -17,7 +17,7 @@ endif()
 
 # Tests of the OpenCV edge (evaluation, image I/O).
 if(TARGET elas_cv)
-  add_executable(elas_cv_tests cv/test_evaluate.cpp)
+  add_executable(elas_cv_tests cv/test_evaluate.cpp cv/test_postprocess.cpp)
   target_link_libraries(elas_cv_tests PRIVATE elas_cv elas_catch_main)
   target_compile_options(elas_cv_tests PRIVATE ${ELAS_WARNINGS})
   catch_discover_tests(elas_cv_tests)

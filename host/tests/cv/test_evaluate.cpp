@@ -86,6 +86,13 @@ TEST_CASE("evaluate counts density, both errors and MAE", "[eval]") {
   CHECK(r.bad_estimated == 1);
   CHECK(r.error_estimated_pct() == Approx(50.0));
   CHECK(r.mae() == Approx((0.5 + 10.0) / 2));
+  CHECK(r.bad1_estimated == 1);  // 0.5 is within 1 px, 10 is not
+  CHECK(r.bad2_pct() == Approx(50.0));
+  Image<float> d2 = d;
+  d2.px[0] = 11.5f;  // 1.5 px off: bad-1, not bad-2
+  const EvalResult r2 = evaluate(d2, gt);
+  CHECK(r2.bad1_pct() == Approx(100.0));
+  CHECK(r2.bad2_pct() == Approx(50.0));
   // Interpolated: pixel (1,0) takes 10.5 (row end) against GT 20: bad.
   CHECK(r.bad_interpolated == 2);
   CHECK(r.density_pct() == Approx(75.0));
