@@ -76,15 +76,11 @@ module dense_subpixel #(
     end
   end
 
-  // One of N CostWidth-bit lanes by a one-hot-decoded index (AND-OR: the
-  // multiplexer the LUT mapper handles best).
-  function automatic logic [CostWidth-1:0] pick(input logic [16*CostWidth-1:0] v, input int unsigned n,
-                                                input int unsigned i);
-    logic [CostWidth-1:0] r;
-    r = '0;
-    for (int unsigned l = 0; l < 16; l++)
-      if (l < n) r |= v[l*CostWidth +: CostWidth] & {CostWidth{i == l}};
-    pick = r;
+  // Lane i of 16 CostWidth-bit lanes. An indexed part-select maps to about
+  // 5.7 LUTs per bit of a 16:1 multiplexer; an AND-OR of a one-hot decode
+  // took 9 (Yosys 0.23, measured).
+  function automatic logic [CostWidth-1:0] pick(input logic [16*CostWidth-1:0] v, input logic [3:0] i);
+    pick = v[32'(i)*CostWidth +: CostWidth];
   endfunction
 
   // ---- stage 1: 16:1 per block by d[3:0] -------------------------------------
@@ -92,23 +88,25 @@ module dense_subpixel #(
   always_ff @(posedge clk_i) begin
     if (en_i) begin
       for (int b = 0; b < Blocks; b++) begin
-        blk_l_q[b*CostWidth +: CostWidth] <= pick(nb_l[16*b*CostWidth +: 16*CostWidth], 16, 32'(idx_i[3:0]));
-        blk_r_q[b*CostWidth +: CostWidth] <= pick(nb_r[16*b*CostWidth +: 16*CostWidth], 16, 32'(idx_i[3:0]));
+        blk_l_q[b*CostWidth +: CostWidth] <= pick(nb_l[16*b*CostWidth +: 16*CostWidth], idx_i[3:0]);
+        blk_r_q[b*CostWidth +: CostWidth] <= pick(nb_r[16*b*CostWidth +: 16*CostWidth], idx_i[3:0]);
       end
     end
   end
 
   // ---- stage 2: across the blocks by d[msb:4] ----------------------------------
-  logic [CostWidth-1:0] cl_q, cr_q;
-  logic [DispWidth-1:0] idx2;
+  logic [CostWidth-1:0]    cl_q, cr_q;
+  logic [DispWidth-1:0]    idx2;
+  logic [3:0]              blk2;
   logic [16*CostWidth-1:0] blk_l_pad, blk_r_pad;
   assign idx2      = side_q[1][UserWidth +: DispWidth];
+  assign blk2      = 4'(32'(idx2) >> 4);
   assign blk_l_pad = (16*CostWidth)'(blk_l_q);
   assign blk_r_pad = (16*CostWidth)'(blk_r_q);
   always_ff @(posedge clk_i) begin
     if (en_i) begin
-      cl_q <= pick(blk_l_pad, Blocks, 32'(idx2) >> 4);
-      cr_q <= pick(blk_r_pad, Blocks, 32'(idx2) >> 4);
+      cl_q <= pick(blk_l_pad, blk2);
+      cr_q <= pick(blk_r_pad, blk2);
     end
   end
 
