@@ -66,17 +66,18 @@ module median3x3 #(
   end
 
   // ---- stage 4: window of sorted columns (old, centre, new) ----------------
-  // A neighbour column is replaced by Fill as it moves into place: the old
-  // slot when the column becoming the centre is first, the new slot when
-  // the column becoming the centre is last.
-  logic [DataWidth-1:0] old_q [0:2], ctr_q [0:2], new_q [0:2];
+  // The columns shift through unchanged; the neighbours as the window sees
+  // them are registered beside: Fill for the old one when the column
+  // becoming the centre is first, for the new one when it is last.
+  logic [DataWidth-1:0] ctr_q [0:2], new_q [0:2], old_v_q [0:2], new_v_q [0:2];
   logic [1:0]           fn_q;                // flags of new_q
   always_ff @(posedge clk_i) begin
     if (en_i) begin
       for (int i = 0; i < 3; i++) begin
-        old_q[i] <= fn_q[1] ? FillV : ctr_q[i];
-        ctr_q[i] <= new_q[i];
-        new_q[i] <= fn_q[0] ? FillV : s3_q[i];
+        old_v_q[i] <= fn_q[1] ? FillV : ctr_q[i];
+        ctr_q[i]   <= new_q[i];
+        new_q[i]   <= s3_q[i];
+        new_v_q[i] <= fn_q[0] ? FillV : s3_q[i];
       end
       fn_q <= f3_q;
     end
@@ -88,13 +89,13 @@ module median3x3 #(
   logic [DataWidth-1:0] l7_q, m7_q, h7_q;
   always_ff @(posedge clk_i) begin
     if (en_i) begin
-      lo5_q      <= max2(old_q[0], ctr_q[0]);
-      mlo5_q     <= min2(old_q[1], ctr_q[1]);
-      mhi5_q     <= max2(old_q[1], ctr_q[1]);
-      hi5_q      <= min2(old_q[2], ctr_q[2]);
-      lo_new5_q  <= new_q[0];
-      mid_new5_q <= new_q[1];
-      hi_new5_q  <= new_q[2];
+      lo5_q      <= max2(old_v_q[0], ctr_q[0]);
+      mlo5_q     <= min2(old_v_q[1], ctr_q[1]);
+      mhi5_q     <= max2(old_v_q[1], ctr_q[1]);
+      hi5_q      <= min2(old_v_q[2], ctr_q[2]);
+      lo_new5_q  <= new_v_q[0];
+      mid_new5_q <= new_v_q[1];
+      hi_new5_q  <= new_v_q[2];
       lo6_q      <= max2(lo5_q, lo_new5_q);
       mlo6_q     <= mlo5_q;
       m6_q       <= min2(mhi5_q, mid_new5_q);

@@ -40,4 +40,8 @@ elas_verilate(elas_dense_block_tests TOP dense_grid_buffer PREFIX Vdense_grid_bu
   SOURCES ${D}/dense_grid_buffer.sv ARGS -GNumDisp=100 -GMaxGridCols=16)
 elas_verilate(elas_dense_block_tests TOP dense_lr_check PREFIX Vdense_lr_check
   SOURCES ${D}/dense_lr_check.sv ARGS -GNumDisp=16)
+elas_verilate(elas_dense_block_tests TOP dense_subpixel PREFIX Vdense_subpixel
+  SOURCES ${D}/dense_subpixel.sv ARGS -GNumDisp=32 -GCostDelay=5)
+elas_verilate(elas_dense_block_tests TOP median3x3 PREFIX Vmedian3x3
+  SOURCES ${C}/median3x3.sv ARGS -GDataWidth=8 -GUserWidth=16)
 catch_discover_tests(elas_dense_block_tests)

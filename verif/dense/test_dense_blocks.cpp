@@ -1,10 +1,12 @@
 // Unit tests of dense-specific blocks: the grid-mask ping-pong buffer
 // (SPEC §7 schedule, back-pressure, bad grid frames) with D = 100 (two beats
-// per cell, 28 unused bits) and the left-right check array against a direct
-// evaluation of SPEC §9 over random cost vectors.
+// per cell, 28 unused bits), the left-right check array against a direct
+// evaluation of SPEC §9 over random cost vectors, the sub-pixel offset
+// against elas::subpixel_offset, and the streaming 3x3 median against a sort.
 #include <catch2/catch.hpp>
 
 #include <algorithm>
+#include <array>
 #include <climits>
 #include <cstdint>
 #include <random>
@@ -12,8 +14,12 @@
 
 #include "Vdense_grid_buffer.h"
 #include "Vdense_lr_check.h"
+#include "Vdense_subpixel.h"
+#include "Vmedian3x3.h"
 #include "axis.hpp"
+#include "elas/dense.hpp"
 #include "sim.hpp"
+#include "wide.hpp"
 
 using namespace elas::verif;
 
@@ -217,5 +223,100 @@ TEST_CASE("dense_lr_check: shift array of D accumulators vs SPEC §9", "[dense][
       passed += ok;
     }
     CHECK(passed > 0);
+  }
+}
+
+TEST_CASE("dense_subpixel: neighbour costs of the argmin and the parabola offset", "[dense][subpixel]") {
+  // Vdense_subpixel: NumDisp 32 (two blocks of 16), CostWidth 9, MaxCost 279,
+  // CostDelay 5, UserWidth 2. Costs of pixel k at step k, its argmin at step
+  // k + 5, the word 16 d + f ten steps later.
+  constexpr int kD = 32, kDelay = 5, kLatency = 10, kMaxCost = 279;
+  Vdense_subpixel m;
+  Sim<Vdense_subpixel> sim(m);
+  std::mt19937_64 rng(21);
+  const int n = 3000;
+  for (int enable = 0; enable < 2; ++enable) {
+    m.enable_i = enable;
+    std::vector<std::vector<int>> cost(n, std::vector<int>(kD));
+    std::vector<int> dmin(n, 0), cmin(n, 511);
+    for (int k = 0; k < n; ++k) {
+      const int range = k % 3 == 0 ? 4 : k % 3 == 1 ? 40 : kMaxCost + 1;  // ties, typical, extremes
+      const int none_share = static_cast<int>(rng() % 3);                // 0: all candidates
+      for (int d = 0; d < kD; ++d) {
+        const bool none = none_share && rng() % (none_share == 1 ? 5 : 2) == 0;
+        cost[k][d] = none ? 480 + static_cast<int>(rng() % 32) : static_cast<int>(rng() % range);
+        if (cost[k][d] < cmin[k]) {
+          cmin[k] = cost[k][d];
+          dmin[k] = d;
+        }
+      }
+      if (k % 97 == 5) {  // no candidate at all
+        for (int& c : cost[k]) c = 500;
+        cmin[k] = 500;
+        dmin[k] = 0;
+      }
+    }
+    int fractional = 0;
+    for (int k = 0; k < n + kDelay + kLatency; ++k) {
+      for (int d = 0; d < kD; ++d) set_bits(m.cost_i, d * 9, 9, k < n ? static_cast<std::uint64_t>(cost[k][d]) : 511);
+      const int a = k - kDelay;  // the pixel whose argmin is presented now
+      m.min_i = static_cast<std::uint16_t>(a >= 0 && a < n ? cmin[a] : 511);
+      m.idx_i = static_cast<std::uint8_t>(a >= 0 && a < n ? dmin[a] : 0);
+      m.user_i = static_cast<std::uint8_t>(a & 3);
+      m.en_i = 1;
+      sim.step();
+      const int p = k - kDelay - (kLatency - 1);  // the pixel at the outputs now
+      if (p < 0 || p >= n) continue;
+      const int d = dmin[p];
+      auto nb = [&](int e) { return e < 0 || e >= kD || cost[p][e] > kMaxCost ? elas::kNoCost : cost[p][e]; };
+      const int f = enable && cmin[p] <= kMaxCost ? elas::subpixel_offset(nb(d - 1), cmin[p], nb(d + 1)) : 0;
+      INFO("enable " << enable << " pixel " << p << " d " << d);
+      REQUIRE(static_cast<int>(m.value_o) == 16 * d + f);
+      REQUIRE(static_cast<int>(m.idx_o) == d);
+      REQUIRE(static_cast<int>(m.min_o) == cmin[p]);
+      REQUIRE(static_cast<int>(m.user_o) == (p & 3));
+      fractional += f != 0;
+    }
+    if (enable) CHECK(fractional > n / 4);
+    else CHECK(fractional == 0);
+  }
+}
+
+TEST_CASE("median3x3: streaming 3x3 median with missing columns at the row ends", "[dense][median]") {
+  // Vmedian3x3: DataWidth 8, Fill 0, UserWidth 16. Column x of row y holds
+  // rows y-2..y (Fill above and below the frame); the median of centre
+  // (x-1, y-1) leaves 10 steps after its newest column, with that column's user.
+  Vmedian3x3 m;
+  Sim<Vmedian3x3> sim(m);
+  std::mt19937_64 rng(31);
+  for (const auto& wh : {std::array<int, 3>{5, 5, 256}, {17, 9, 3}, {40, 12, 256}, {3, 4, 2}}) {
+    const int w = wh[0], h = wh[1], range = wh[2];
+    std::vector<int> img(static_cast<std::size_t>(w) * h);
+    for (int& v : img) v = static_cast<int>(rng() % static_cast<std::uint64_t>(range));
+    auto at = [&](int x, int y) { return x < 0 || y < 0 || x >= w || y >= h ? 0 : img[static_cast<std::size_t>(y) * w + x]; };
+    const int steps = w * (h + 1) + 1 + 10;  // through row h (Fill) and one more column, then the latency
+    int checked = 0;
+    for (int t = 0; t < steps; ++t) {
+      const int x = t % w, y = t / w;
+      m.col_i = static_cast<std::uint32_t>(at(x, y - 2) | at(x, y - 1) << 8 | at(x, y) << 16);
+      m.first_i = x == 0;
+      m.last_i = x == w - 1;
+      m.user_i = static_cast<std::uint16_t>(t);
+      m.en_i = 1;
+      sim.step();
+      const int src = t - 9;  // the input step whose window is at the output now
+      const int c = src - w - 1;
+      if (src < 0 || c < 0 || c >= w * h) continue;
+      const int cx = c % w, cy = c / w;
+      std::vector<int> v;
+      for (int j = -1; j <= 1; ++j)
+        for (int i = -1; i <= 1; ++i) v.push_back(at(cx + i, cy + j));
+      std::sort(v.begin(), v.end());
+      INFO(w << "x" << h << " centre " << cx << "," << cy);
+      REQUIRE(static_cast<int>(m.user_o) == src);
+      REQUIRE(static_cast<int>(m.med_o) == v[4]);
+      ++checked;
+    }
+    CHECK(checked == w * h);
   }
 }
