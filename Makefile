@@ -8,7 +8,7 @@ ELAS      := $(BUILD)/bin/elas-soc
 DATASETS  ?= ../shared/datasets
 EVAL_OUT  := out/eval
 
-.PHONY: all deps configure build verilate test demo eval synth-estimate check-primitives lint cross clean
+.PHONY: all deps configure build verilate test test-long demo eval synth-estimate check-primitives lint cross clean
 
 all: build
 
@@ -26,8 +26,12 @@ build: configure
 
 verilate: build
 
+# Every test but those labelled `long` (minutes each; `make test-long`).
 test: deps verilate
-	cd $(BUILD) && ctest --output-on-failure -j $(JOBS)
+	cd $(BUILD) && ctest --output-on-failure -j $(JOBS) -LE long
+
+test-long: deps verilate
+	cd $(BUILD) && ctest --output-on-failure -j $(JOBS) -L long
 
 # Only the tool: the verilated models are not needed for the demo.
 demo: deps configure

@@ -1,7 +1,7 @@
 # Tests of the host core library (reference model, geometry, driver).
 file(GLOB ELAS_HOST_TESTS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/test_*.cpp)
 add_executable(elas_host_tests ${ELAS_HOST_TESTS})
-target_link_libraries(elas_host_tests PRIVATE elas_core elas_catch_main)
+target_link_libraries(elas_host_tests PRIVATE elas_core elas_driver elas_catch_main)
 target_compile_options(elas_host_tests PRIVATE ${ELAS_WARNINGS})
 target_compile_definitions(elas_host_tests PRIVATE ELAS_SHARED_DIR="${CMAKE_SOURCE_DIR}/../shared")
 catch_discover_tests(elas_host_tests)
@@ -13,6 +13,10 @@ if(TARGET elas-soc)
   add_test(NAME accuracy.spec12_dev_pairs
            COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/test_spec12.sh $<TARGET_FILE:elas-soc> ${CMAKE_SOURCE_DIR}/../shared/datasets)
   set_tests_properties(accuracy.spec12_dev_pairs PROPERTIES SKIP_RETURN_CODE 77)
+  # SPEC v2.1: --no-support-lr --min-support 20 --grid 20 is v2 bit for bit
+  add_test(NAME cli.v2_compat
+           COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/test_v2_compat.sh $<TARGET_FILE:elas-soc> ${CMAKE_SOURCE_DIR}/../shared/datasets)
+  set_tests_properties(cli.v2_compat PROPERTIES SKIP_RETURN_CODE 77)
 endif()
 
 # Tests of the OpenCV edge (evaluation, image I/O).
