@@ -17,7 +17,7 @@
 //   Se       LR accumulators; left result delayed to Sr = Se + D + 1
 //   Sr+1     LR verdict, DISP16 pushed into the output skid buffer, or into
 //            the 3x3 median (dense_median, MEDIAN = 3), which pushes the
-//            centre W + 1 + Lm steps later
+//            centre W + 12 steps later
 //
 // start_i with a configuration outside SPEC §10 pulses err_config_o and
 // does not start. Error pulses: err_short/long (pixel), err_short/long_grid.
