@@ -174,6 +174,7 @@ std::vector<PairOutcome> run_pairs(const std::vector<EvalPair>& pairs, int threa
       report(pairs[i].name);
     }
   };
+  if (tty) report(pairs.empty() ? "" : pairs.front().name);  // the empty bar
   const int n = std::max(1, std::min<int>(threads, static_cast<int>(pairs.size())));
   std::vector<std::thread> pool;
   for (int t = 1; t < n; ++t) pool.emplace_back(worker);
