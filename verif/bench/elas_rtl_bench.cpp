@@ -97,7 +97,6 @@ int bench_support(const Args& a) {
   const elas::FrameBuffer fb = random_frame(w, h, static_cast<std::uint32_t>(a.integer("seed", 1)));
   elas::verif::SupportBench<Vsupport128> tb;
   elas::SupportParams p;
-  p.lr_en = false;  // not in elas_support yet (issue 15)
   tb.configure(w, h, p);
   tb.src().push_frame(fb.words);
   const std::uint64_t c0 = tb.sim().cycles();
@@ -120,7 +119,8 @@ int bench_support(const Args& a) {
 
 #ifdef ELAS_HAVE_DENSE
 // The random pair with a prior plane at d = 8 everywhere and masks d = 7..9
-// in every cell (SPEC defaults otherwise, D = DISP_NUM = 128).
+// in every cell (defaults otherwise, D = DISP_NUM = 128; --grid sets G,
+// --median and --no-subpixel set MEDIAN and SUBPIXEL_EN).
 int bench_dense(const Args& a) {
   const int w = a.integer("width", 640), h = a.integer("height", 480);
   if (w < 5 || w > 2048 || h < 5 || h > 2047) throw std::invalid_argument("dense: 5 <= W <= 2048, 5 <= H <= 2047");
@@ -128,12 +128,17 @@ int bench_dense(const Args& a) {
   f.width = w;
   f.height = h;
   f.fb = random_frame(w, h, static_cast<std::uint32_t>(a.integer("seed", 1)));
+  f.params.grid_size = a.integer("grid", f.params.grid_size);
+  elas::validate(f.params, elas::SynthParams{});
   for (int y = 0; y < h; ++y)
     for (int x = 0; x < w; ++x) f.fb.set_prior(x, y, 8);
   f.grid = elas::GridMasks(w, h, f.params.grid_size, 128);
   for (int gy = 0; gy < f.grid.rows(); ++gy)
     for (int gx = 0; gx < f.grid.cols(); ++gx)
       for (int d = 7; d <= 9; ++d) f.grid.set(gx, gy, d);
+  f.params.subpixel_en = !a.flag("no-subpixel");
+  f.params.median = a.integer("median", f.params.median);
+  elas::validate(f.params, elas::SynthParams{});
   elas::verif::DenseBench<Velas_dense128> tb(1);
   tb.configure(w, h, f.params);
   const auto t0 = std::chrono::steady_clock::now();
@@ -160,7 +165,7 @@ const Command kCommands[] = {
     {"support", "support --width W --height H [--json] [--seed N] [--check]", bench_support},
 #endif
 #ifdef ELAS_HAVE_DENSE
-    {"dense", "dense --width W --height H [--json] [--seed N] [--check]", bench_dense},
+    {"dense", "dense --width W --height H [--grid G] [--median 0|3] [--no-subpixel] [--json] [--seed N] [--check]", bench_dense},
 #endif
     {nullptr, nullptr, nullptr},
 };

@@ -58,10 +58,11 @@ class DenseBench {
     sim_.add(grid_);
     sim_.add(out_);
     sim_.add(axil_);
+    // Nothing is taken while in reset: TVALID is a flop and shows its
+    // power-up value until the first clock edge in (synchronous) reset.
+    out_.set_in_reset(true);
     sim_.reset();
-    // TVALID is a flop: before the first clock edge in (synchronous) reset
-    // it shows its power-up value, which the sink must not take for a beat.
-    out_.clear();
+    out_.set_in_reset(false);
   }
 
   M& model() { return m_; }
@@ -151,6 +152,8 @@ class FrameGen {
     }
     p.lr_en = coin(0.7);
     p.lr_thresh = uniform(0, 2);
+    p.subpixel_en = coin(0.7);
+    p.median = coin(0.5) ? 3 : 0;
     return p;
   }
 

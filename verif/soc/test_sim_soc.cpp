@@ -37,10 +37,7 @@ std::vector<elas::Triangle> triangulate(const std::vector<elas::SupportPoint>& p
 
 struct Soc {
   explicit Soc(SimConfig c = {}, DriverOptions o = {}) : plat(c), drv(plat, o) { drv.open(); }
-  PipelineParams params(PipelineParams p = {}) const {
-    p.support.lr_en = false;  // elas_support has no support LR check yet (SPEC v2.1 §4)
-    return drv.adopt_hardware(p);
-  }
+  PipelineParams params(PipelineParams p = {}) const { return drv.adopt_hardware(p); }
   elas::driver::DriverResult run(const ImageU8& l, const ImageU8& r, const PipelineParams& p) {
     drv.configure(p);
     elas::PipelineInputs in;
@@ -228,6 +225,12 @@ TEST_CASE("sim SoC: run-time registers reach the hardware", "[soc][params]") {
   p = base;
   p.support.ratio = 150;
   check("RATIO 150", p);
+  p = base;
+  p.support.lr_en = false;
+  check("SUPPORT_LR_EN 0", p);
+  p = base;
+  p.support.lr_thresh = 0;
+  check("SUPPORT_LR_THRESH 0", p);
   p = base;
   p.dense.plane_radius = 0;
   check("PLANE_RADIUS 0", p);
