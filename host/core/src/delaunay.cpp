@@ -116,7 +116,10 @@ struct Piece {
   int e[4] = {-1, -1, -1, -1};
 };
 
-// Points per cell of the first level (step 2). kitti20k / lattice5 (instructions per point):
+// Points per cell of the first level (step 2). H3 instructions (callgrind,
+// bench/host_callgrind.sh) on the synthetic 1242x375 frame (41k points) /
+// Aloe half (24k) at 4, 8, 16, 32: 59.6 / 35.1, 59.1 / 35.1, 61.4 / 36.5,
+// 64.9 / 38.7 M.
 constexpr int kPointsPerCell = 8;
 
 // Buffers kept from call to call (one set per thread): no allocation or
@@ -124,7 +127,7 @@ constexpr int kPointsPerCell = 8;
 struct Workspace {
   std::vector<std::uint64_t> key;
   std::vector<XY> p, q;
-  std::vector<int> orig, id, at, rank, start, next, col_cell, row_cell;
+  std::vector<int> orig, id, at, rank, start, next, col_cell, row_cell, from_smaller;
   std::vector<HalfEdge> h;
   std::vector<char> outer;
 };
@@ -572,14 +575,27 @@ void delaunay_triangulate(const std::vector<SupportPoint>& pts, std::vector<Tria
   }
   // Every inner face is a triangle: the left face of e is (org(e),
   // dest(e), dest(onext(e))). It is written once, at the half-edge from its
-  // smallest vertex, in one pass over the slots without a branch (the
-  // test's outcome is random).
+  // smallest vertex. First the half-edge from the smaller end of every live
+  // edge whose left face is inner (a sequential pass), then for those only
+  // the third vertex (a load from elsewhere in the edge store): half the
+  // scattered loads of testing every half-edge. No branch on the tests
+  // (their outcome is random).
+  std::vector<int>& from_smaller = ws.from_smaller;
+  from_smaller.resize(static_cast<std::size_t>(tri.slots() / 2));
+  int edges = 0;
+  for (int e = 0; e < tri.slots(); e += 2) {
+    const int a = tri.org(e), b = tri.org(e + 1);
+    const int f = e | static_cast<int>(b < a);
+    from_smaller[edges] = f;
+    edges += (a >= 0) & !outer[f];
+  }
   out.resize(2 * static_cast<std::size_t>(m));  // 2m - 2 - h triangles, and a slot to spare
   int count = 0;
-  for (int e = 0; e < tri.slots(); ++e) {
-    const int a = tri.org(e), b = tri.org(e ^ 1), c = tri.org(tri.onext(e) ^ 1);
-    out[count] = {a, b, c};
-    count += (a >= 0) & !outer[e] & (a < b) & (a < c);
+  for (int i = 0; i < edges; ++i) {
+    const int f = from_smaller[i];
+    const int a = tri.org(f), c = tri.org(tri.onext(f) ^ 1);
+    out[count] = {a, tri.org(f ^ 1), c};
+    count += a < c;
   }
   out.resize(count);
   st.triangles = count;
