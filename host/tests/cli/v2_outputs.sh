@@ -8,9 +8,14 @@
 # pipeline, produced by the code before the v2.1 changes (commit 33a8416,
 # whose defaults were MIN_SUPPORT 20, G 20 and which had no support LR
 # check):
-#   mkdir /tmp/v2 && git archive 33a8416 | tar -x -C /tmp/v2 && cmake -S /tmp/v2 -B /tmp/v2/build -G Ninja \
+#   mkdir /tmp/v2 && git archive 33a8416 | tar -x -C /tmp/v2 && cp host/core/src/delaunay.cpp /tmp/v2/host/core/src/ &&
+#     cmake -S /tmp/v2 -B /tmp/v2/build -G Ninja \
 #     -DELAS_BUILD_VERIF=OFF -DELAS_BUILD_TESTS=OFF && cmake --build /tmp/v2/build --target elas-soc
 #   host/tests/cli/v2_outputs.sh /tmp/v2/build/bin/elas-soc ../shared/datasets --min-support 20 --grid 20
+# The v2 tool gets today's Delaunay (delaunay.cpp, same interface): the
+# prior, dense_raw and disparity dumps depend on which Delaunay
+# triangulation is chosen among cocircular ties (SPEC §8), which is not
+# what this test is about; everything else is the v2 code as it was.
 # test_v2_compat.sh runs today's tool with the switches that SPEC v2.1 says
 # give exactly v2 and compares.
 set -euo pipefail
