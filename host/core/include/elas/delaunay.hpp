@@ -17,8 +17,8 @@ struct DelaunayStats {
   int triangles = 0;
   bool degenerate = false;  // fewer than 3 distinct points, or all collinear
   int hull_vertices = 0;    // strictly convex hull corners (0 when degenerate)
-  long long flips = 0;      // edge flips done (work measure)
-  long long walk_steps = 0; // triangles crossed by point location (work measure)
+  long long flips = 0;      // edges deleted by the merges (work measure; the counterpart of a flip)
+  long long walk_steps = 0; // in-circle tests done by the merges (work measure)
 };
 
 // Largest coordinate accepted. With 0 <= x, y <= kDelaunayMaxCoord every
