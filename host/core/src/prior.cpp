@@ -1,6 +1,7 @@
 #include "elas/prior.hpp"
 
 #include <algorithm>
+#include <array>
 #include <atomic>
 #include <cstdint>
 #include <limits>
@@ -305,18 +306,28 @@ struct RasterTriangle {
 // word rewritten with or without a prior, without branches. No division.
 // Needs t.recip.
 long long raster_box(FrameBuffer& fb, const RasterTriangle& t) {
+  // A horizontal edge limits the rows once (see raster_spans_recip): a
+  // sliver one row high whose bottom edge is horizontal is scanned on its
+  // top row only.
+  int y0 = t.ymin, y1 = t.ymax;
+  for (int k = 0; k < 3; ++k) {
+    const SupportPoint &a = t.v[k], &b = t.v[k == 2 ? 0 : k + 1];
+    if (a.y != b.y) continue;
+    if (b.x > a.x) y0 = std::max(y0, a.y);  // top edge (top-left: need 0)
+    else y1 = std::min(y1, a.y - 1);        // bottom edge (need 1)
+  }
   std::int64_t e0[3], ex[3], ey[3];
   for (int k = 0; k < 3; ++k) {
     const SupportPoint &a = t.v[k], &b = t.v[k == 2 ? 0 : k + 1];
     ex[k] = -static_cast<std::int64_t>(b.y - a.y);  // per column
     ey[k] = b.x - a.x;                              // per row
-    e0[k] = edge_fn(a, b, t.xmin, t.ymin) - (top_left(a, b) ? 0 : 1);
+    e0[k] = edge_fn(a, b, t.xmin, y0) - (top_left(a, b) ? 0 : 1);
   }
   const Plane& pl = t.pl;
-  std::uint64_t n0 = static_cast<std::uint64_t>(2 * (pl.a * t.xmin + pl.b * t.ymin + pl.c) + pl.den);
+  std::uint64_t n0 = static_cast<std::uint64_t>(2 * (pl.a * t.xmin + pl.b * y0 + pl.c) + pl.den);
   const std::uint64_t na = static_cast<std::uint64_t>(2 * pl.a), nb = static_cast<std::uint64_t>(2 * pl.b);
   long long count = 0;
-  for (int y = t.ymin; y <= t.ymax; ++y) {
+  for (int y = y0; y <= y1; ++y) {
     std::int64_t e[3] = {e0[0], e0[1], e0[2]};
     std::uint64_t n = n0;  // wraps outside the triangle: those values are not used
     std::uint32_t* row = &fb.words[fb.idx(0, y)];
@@ -466,6 +477,36 @@ long long raster_spans_recip(FrameBuffer& fb, const RasterTriangle& t) {
 
 }  // namespace
 
+namespace {
+
+// The multiply-shift reciprocal floor(2^55 / 2Den) + 1 of kRecipShift: from
+// a table built at compile time for the small triangles that make up almost
+// every frame (Den < 1024: doubled area below 1024 pixels), so that they
+// need no 64-bit division (the Cortex-A9 has no divider at all).
+constexpr int kRecipTableSize = 1024;
+constexpr std::array<std::uint64_t, kRecipTableSize> make_recip_table() {
+  std::array<std::uint64_t, kRecipTableSize> t{};
+  for (int den = 1; den < kRecipTableSize; ++den)
+    t[static_cast<std::size_t>(den)] = (std::uint64_t{1} << kRecipShift) / (2 * static_cast<std::uint64_t>(den)) + 1;
+  return t;
+}
+constexpr std::array<std::uint64_t, kRecipTableSize> kRecipTable = make_recip_table();
+
+std::uint64_t reciprocal(std::int64_t den) {  // 0 < 2 den <= kRecipMaxDen2
+  return den < kRecipTableSize ? kRecipTable[static_cast<std::size_t>(den)]
+                               : (std::uint64_t{1} << kRecipShift) / static_cast<std::uint64_t>(2 * den) + 1;
+}
+
+// A triangle whose plane fits the 32-bit setup: every coordinate in
+// 0..2^14-1, every d in 0..dmax <= 255.
+bool fast_eligible(const SupportPoint& p0, const SupportPoint& p1, const SupportPoint& p2, std::int64_t dmax) {
+  const unsigned coords = static_cast<unsigned>(p0.x | p0.y | p1.x | p1.y | p2.x | p2.y);
+  const std::int64_t dlo = std::min({p0.d, p1.d, p2.d}), dhi = std::max({p0.d, p1.d, p2.d});
+  return coords < 16384u && dlo >= 0 && dhi <= dmax && dmax <= 255;
+}
+
+}  // namespace
+
 // Bounding boxes up to this many pixels are scanned whole (raster_box),
 // larger ones by spans. Callgrind, the synthetic 1242x375 frame, H4
 // instructions at 0 / 32 / 48 / 96: every 8th record (43k points, slivers
@@ -509,27 +550,58 @@ PriorStats rasterize_prior(FrameBuffer& fb, const std::vector<SupportPoint>& pts
       const bool counts = !banded || (owner_row >= y0 && owner_row < y1);
       if (!counts && (bottom < y0 || top >= y1)) continue;
       RasterTriangle rt;
-      rt.v[0] = p0;
-      rt.v[1] = p1;
-      rt.v[2] = p2;
-      const std::int64_t o = edge_fn(rt.v[0], rt.v[1], rt.v[2].x, rt.v[2].y);
-      if (o == 0) continue;
-      if (o < 0) std::swap(rt.v[1], rt.v[2]);
-      const SupportPoint &v0 = rt.v[0], &v1 = rt.v[1], &v2 = rt.v[2];
-      rt.pl = fit_plane(v0, v1, v2);
-      if (!plane_slope_ok(rt.pl, h)) continue;
+      if (fast_eligible(p0, p1, p2, dmax)) {
+        // Every coordinate in 0..2^14-1 and every d in 0..dmax <= 255: Den,
+        // A and B in 32 bits from the vertex differences (the same
+        // determinants as fit_plane), and C from the plane through v0,
+        // A x0 + B y0 + C = d0 Den (Cramer's solution is exact).
+        const std::int32_t dx1 = p1.x - p0.x, dy1 = p1.y - p0.y, dx2 = p2.x - p0.x, dy2 = p2.y - p0.y;
+        const std::int32_t dd1 = p1.d - p0.d, dd2 = p2.d - p0.d;
+        std::int32_t o = dx1 * dy2 - dy1 * dx2;  // |o| < 2^29
+        if (o == 0) continue;
+        std::int32_t a = dd1 * dy2 - dd2 * dy1, b = dx1 * dd2 - dx2 * dd1;  // |a|, |b| < 2^23
+        rt.v[0] = p0;
+        if (o > 0) {
+          rt.v[1] = p1;
+          rt.v[2] = p2;
+        } else {  // the fill rule's order; every determinant changes sign
+          rt.v[1] = p2;
+          rt.v[2] = p1;
+          o = -o;
+          a = -a;
+          b = -b;
+        }
+        rt.pl.den = o;
+        rt.pl.a = a;
+        rt.pl.b = b;
+        rt.pl.c = static_cast<std::int64_t>(p0.d) * o - static_cast<std::int64_t>(a) * p0.x -
+                  static_cast<std::int64_t>(b) * p0.y;
+        rt.pl.valid = true;
+        if (!plane_slope_ok(rt.pl, h)) continue;
+        rt.recip = 2 * static_cast<std::int64_t>(o) <= kRecipMaxDen2;
+      } else {
+        rt.v[0] = p0;
+        rt.v[1] = p1;
+        rt.v[2] = p2;
+        const std::int64_t o = edge_fn(rt.v[0], rt.v[1], rt.v[2].x, rt.v[2].y);
+        if (o == 0) continue;
+        if (o < 0) std::swap(rt.v[1], rt.v[2]);
+        rt.pl = fit_plane(rt.v[0], rt.v[1], rt.v[2]);
+        if (!plane_slope_ok(rt.pl, h)) continue;
+        // Inside the closed triangle the plane lies between the vertices' d, so
+        // with every vertex d in 0..dmax, mu needs no clamp and N < 256 * 2 Den.
+        const SupportPoint &v0 = rt.v[0], &v1 = rt.v[1], &v2 = rt.v[2];
+        rt.recip = std::min({v0.d, v1.d, v2.d}) >= 0 && std::max({v0.d, v1.d, v2.d}) <= dmax && dmax <= 255 &&
+                   2 * rt.pl.den <= kRecipMaxDen2;
+      }
       bs.valid_planes += counts;
+      const SupportPoint &v0 = rt.v[0], &v1 = rt.v[1], &v2 = rt.v[2];
       rt.ymin = std::max(y0, top);
       rt.ymax = std::min(y1 - 1, bottom);
       rt.xmin = std::max(0, std::min({v0.x, v1.x, v2.x}));
       rt.xmax = std::min(fb.width - 1, std::max({v0.x, v1.x, v2.x}));
       if (rt.ymin > rt.ymax || rt.xmin > rt.xmax) continue;
-      // Inside the closed triangle the plane lies between the vertices' d, so
-      // with every vertex d in 0..dmax, mu needs no clamp and N < 256 * 2 Den.
-      const std::int64_t d2 = 2 * rt.pl.den;
-      rt.recip = std::min({v0.d, v1.d, v2.d}) >= 0 && std::max({v0.d, v1.d, v2.d}) <= dmax && dmax <= 255 &&
-                 d2 <= kRecipMaxDen2;
-      rt.inv = rt.recip ? (std::uint64_t{1} << kRecipShift) / static_cast<std::uint64_t>(d2) + 1 : 0;
+      rt.inv = rt.recip ? reciprocal(rt.pl.den) : 0;
       const bool fast = rt.recip && static_cast<unsigned>(v0.x | v0.y | v1.x | v1.y | v2.x | v2.y) < 16384u;
       const long long box = static_cast<long long>(rt.xmax - rt.xmin + 1) * (rt.ymax - rt.ymin + 1);
       bs.pixels += !fast                         ? raster_spans(fb, rt, dmax)
