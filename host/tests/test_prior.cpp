@@ -471,3 +471,110 @@ TEST_CASE("rasterize_prior in bands of rows on 2..5 threads equals one thread", 
     }
   }
 }
+
+TEST_CASE("triangle soups: slivers, degenerate, edge-sharing and large triangles equal the per-pixel rule", "[prior]") {
+  // Not Delaunay output: single triangles, quads split along a diagonal and
+  // fans around a vertex, in either vertex order, each rasterized alone and
+  // compared word by word with triangle_covers + plane_prior. Shapes: one-row
+  // slivers (the SPEC rule's lattice), collinear (no plane), horizontal and
+  // vertical edges, vertices on and beyond the frame's border, Den just below
+  // and above the reciprocal table's end (1024), vertex d out of 0..DISP_NUM-1
+  // (the clamped path).
+  std::mt19937 rng(77);
+  const int w = 72, h = 48;
+  const auto coord = [&](int lo, int hi) { return lo + static_cast<int>(rng() % static_cast<unsigned>(hi - lo + 1)); };
+  long long sharing_checked = 0, wrong_owners = 0;
+  for (int iter = 0; iter < 3000; ++iter) {
+    const int kind = iter % 6;
+    const int disp = (iter % 7 == 0) ? 40 : 128;
+    const auto dval = [&] { return iter % 11 == 0 ? coord(0, 60) : coord(20, 30); };
+    std::vector<SupportPoint> pts;
+    std::vector<Triangle> tris;
+    if (kind == 0) {  // a sliver one row high
+      const int y = coord(-1, h), x = coord(-4, w);
+      pts = {{x, y, dval()}, {x + coord(1, 16), y, dval()}, {x + coord(-8, 20), y + (rng() % 2 ? 1 : -1), dval()}};
+      tris = {{0, 1, 2}};
+    } else if (kind == 1) {  // collinear or nearly so
+      const int x = coord(0, w - 1), y = coord(0, h - 1), dx = coord(-9, 9), dy = coord(-5, 5), k = coord(1, 4);
+      pts = {{x, y, dval()}, {x + dx, y + dy, dval()}, {x + k * dx + static_cast<int>(rng() % 2), y + k * dy, dval()}};
+      tris = {{0, 1, 2}};
+    } else if (kind == 2) {  // a quad split along a diagonal: the shared edge's pixels once
+      const int x = coord(-3, w - 10), y = coord(-3, h - 8);
+      pts = {{x, y, dval()}, {x + coord(2, 30), y + coord(-2, 2), dval()}, {x + coord(2, 30), y + coord(3, 20), dval()},
+             {x + coord(-2, 2), y + coord(3, 20), dval()}};
+      tris = {{0, 1, 2}, {0, 2, 3}};
+    } else if (kind == 3) {  // a fan of 6 around a centre
+      const int cx = coord(8, w - 9), cy = coord(8, h - 9);
+      pts.push_back({cx, cy, dval()});
+      const int ring[6][2] = {{-7, -6}, {1, -8}, {8, -2}, {6, 7}, {-2, 8}, {-8, 1}};
+      for (const auto& r : ring) pts.push_back({cx + r[0] + coord(-1, 1), cy + r[1] + coord(-1, 1), dval()});
+      for (int k = 0; k < 6; ++k) tris.push_back({0, 1 + k, 1 + (k + 1) % 6});
+    } else if (kind == 4) {  // Den around 1024 (the table's end) and larger
+      const int bx = coord(30, 50), by = 2048 / bx + coord(-2, 2);
+      const int x = coord(0, w - bx - 1), y = coord(0, 3);
+      pts = {{x, y, dval()}, {x + bx, y + coord(0, 1), dval()}, {x + coord(0, 3), y + by, dval()}};
+      tris = {{0, 1, 2}};
+    } else {  // anything small
+      for (int k = 0; k < 3; ++k) pts.push_back({coord(-2, w + 1), coord(-2, h + 1), dval()});
+      tris = {{0, 1, 2}};
+    }
+    // The quad's two halves and the fan's triangles must not overlap (the
+    // diagonal separates 1 from 3; every fan triangle turns the same way).
+    if (kind == 2 && !(orient2d(pts[0], pts[2], pts[1]) < 0 && orient2d(pts[0], pts[2], pts[3]) > 0)) continue;
+    if (kind == 3 && std::any_of(tris.begin(), tris.end(), [&](const Triangle& t) {
+          return orient2d(pts[t[0]], pts[t[1]], pts[t[2]]) <= 0;
+        }))
+      continue;
+    if (rng() % 2)  // the other vertex order
+      for (auto& t : tris) std::swap(t[1], t[2]);
+    HostParams hp;
+    if (iter % 3 == 0) {  // wide slopes: more triangles rasterized
+      hp.slope_min_num = -1;
+      hp.slope_min_den = 1;
+      hp.slope_max_num = 1;
+      hp.slope_max_den = 1;
+    }
+    FrameBuffer fb = blank_frame(w, h, 0x0155ABCDu);  // an old prior everywhere
+    const PriorStats st = rasterize_prior(fb, pts, tris, disp, hp);
+    long long covered = 0, shared = 0, wrong = 0;
+    for (int y = 0; y < h; ++y)
+      for (int x = 0; x < w; ++x) {
+        int owners = 0, want = kNone;
+        for (const auto& t : tris) {
+          const SupportPoint &a = pts[t[0]], &b = pts[t[1]], &c = pts[t[2]];
+          if (!triangle_covers(a, b, c, x, y)) continue;
+          ++owners;
+          const Plane pl = fit_plane(a, b, c);
+          if (plane_slope_ok(pl, hp)) want = plane_prior(pl, x, y, disp);
+        }
+        shared += owners > 1;
+        covered += want != kNone;
+        wrong += fb.prior(x, y) != want || (fb.words[fb.idx(x, y)] & 0xFFFFu) != 0xABCDu;
+      }
+    INFO("iter " << iter << " kind " << kind);
+    REQUIRE(shared == 0);
+    REQUIRE(wrong == 0);
+    CHECK(st.pixels == covered);
+    if (kind == 2) {
+      // Strictly inside the quad, and on its diagonal away from the corners:
+      // covered exactly once (convex quads only: both diagonals split it).
+      const SupportPoint &p0 = pts[0], &p1 = pts[1], &p2 = pts[2], &p3 = pts[3];
+      const bool convex = orient2d(p0, p1, p2) > 0 && orient2d(p1, p2, p3) > 0 && orient2d(p2, p3, p0) > 0 &&
+                          orient2d(p3, p0, p1) > 0;
+      if (!convex) continue;
+      for (int y = 0; y < h; ++y)
+        for (int x = 0; x < w; ++x) {
+          const SupportPoint q{x, y, 0};
+          const bool inside = orient2d(p0, p1, q) > 0 && orient2d(p1, p2, q) > 0 && orient2d(p2, p3, q) > 0 &&
+                              orient2d(p3, p0, q) > 0;
+          if (!inside) continue;
+          int owners = 0;
+          for (const auto& t : tris) owners += triangle_covers(pts[t[0]], pts[t[1]], pts[t[2]], x, y);
+          wrong_owners += owners != 1;
+          ++sharing_checked;
+        }
+    }
+  }
+  CHECK(wrong_owners == 0);
+  CHECK(sharing_checked > 10000);
+}
