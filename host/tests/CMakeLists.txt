@@ -1,7 +1,14 @@
+# A fake sysfs/dev tree for the UIO platform's tests (here and the
+# fake-UIO frame in verif/soc).
+add_library(elas_fake_uio STATIC support/fake_uio_tree.cpp)
+target_include_directories(elas_fake_uio PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(elas_fake_uio PUBLIC elas_core)
+target_compile_options(elas_fake_uio PRIVATE ${ELAS_WARNINGS})
+
 # Tests of the host core library (reference model, geometry, driver).
 file(GLOB ELAS_HOST_TESTS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/test_*.cpp)
 add_executable(elas_host_tests ${ELAS_HOST_TESTS})
-target_link_libraries(elas_host_tests PRIVATE elas_core elas_driver elas_catch_main)
+target_link_libraries(elas_host_tests PRIVATE elas_core elas_driver elas_fake_uio elas_catch_main)
 target_compile_options(elas_host_tests PRIVATE ${ELAS_WARNINGS})
 target_compile_definitions(elas_host_tests PRIVATE ELAS_SHARED_DIR="${CMAKE_SOURCE_DIR}/../shared")
 catch_discover_tests(elas_host_tests)

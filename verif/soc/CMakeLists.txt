@@ -1,23 +1,52 @@
-# The simulated SoC: AXI DMA and memory models around the verilated cores
-# (the D = 128 models of elas_vsupport / elas_vdense), behind the driver's
-# Platform interface. elas-soc links it for `--backend sim`.
-if(NOT TARGET elas_vsupport OR NOT TARGET elas_vdense)
-  message(FATAL_ERROR "verif/soc needs the support and dense models (ELAS_VERIF_SUBDIRS)")
+# The simulated SoC: AXI DMA and memory models around the verilated cores,
+# behind the driver's Platform interface. elas-soc links it for
+# `--backend sim`. The cores are the D = 128 models of elas_vsupport /
+# elas_vdense; a build without those (the cross build, ELAS_VERIF_SUBDIRS
+# "soc") verilates a small synthesis of its own for the fake-UIO frame:
+# D = 64, MaxWidth 128, MaxHeight 127.
+set(ELAS_SIMSOC_SOURCES memory_model.cpp axi_dma_model.cpp sim_platform.cpp)
+if(TARGET elas_vsupport AND TARGET elas_vdense)
+  add_library(elas_simsoc STATIC ${ELAS_SIMSOC_SOURCES})
+  target_link_libraries(elas_simsoc PUBLIC elas_driver elas_vsupport elas_vdense elas_verif_common)
+else()
+  file(GLOB ELAS_SOC_COMMON_RTL ${ELAS_RTL_DIR}/common/*.sv)
+  file(GLOB ELAS_SOC_SUPPORT_RTL ${ELAS_RTL_DIR}/support/*.sv)
+  file(GLOB ELAS_SOC_DENSE_RTL ${ELAS_RTL_DIR}/dense/*.sv)
+  add_library(elas_simsoc STATIC ${ELAS_SIMSOC_SOURCES})
+  target_link_libraries(elas_simsoc PUBLIC elas_driver elas_verif_common Threads::Threads)
+  target_include_directories(elas_simsoc SYSTEM PUBLIC ${VERILATOR_ROOT}/include ${VERILATOR_ROOT}/include/vltstd)
+  elas_verilate(elas_simsoc TOP elas_support PREFIX Vsupport_small SOURCES ${ELAS_SOC_COMMON_RTL} ${ELAS_SOC_SUPPORT_RTL}
+    ARGS -GNumDisp=64 -GMaxWidth=128 -GMaxHeight=127)
+  elas_verilate(elas_simsoc TOP elas_dense PREFIX Vdense_small SOURCES ${ELAS_SOC_COMMON_RTL} ${ELAS_SOC_DENSE_RTL}
+    ARGS -Wno-UNUSEDPARAM -GNumDisp=64 -GMaxWidth=128 -GMaxHeight=127)
+  target_compile_definitions(elas_simsoc PRIVATE ELAS_SOC_SUPPORT_MODEL=Vsupport_small ELAS_SOC_DENSE_MODEL=Vdense_small)
 endif()
-add_library(elas_simsoc STATIC memory_model.cpp axi_dma_model.cpp sim_platform.cpp)
 target_include_directories(elas_simsoc PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(elas_simsoc PUBLIC elas_driver elas_vsupport elas_vdense elas_verif_common)
-set_source_files_properties(memory_model.cpp axi_dma_model.cpp sim_platform.cpp PROPERTIES COMPILE_OPTIONS "${ELAS_WARNINGS}")
+set_source_files_properties(${ELAS_SIMSOC_SOURCES} PROPERTIES COMPILE_OPTIONS "${ELAS_WARNINGS}")
 
 # The frame tests read the development pairs through the OpenCV edge.
-add_executable(elas_soc_tests test_axi_dma_model.cpp test_sim_soc.cpp)
-target_link_libraries(elas_soc_tests PRIVATE elas_simsoc elas_cv elas_catch_main)
-set_source_files_properties(test_axi_dma_model.cpp test_sim_soc.cpp PROPERTIES COMPILE_OPTIONS "${ELAS_WARNINGS}")
-target_compile_definitions(elas_soc_tests PRIVATE ELAS_SHARED_DIR="${CMAKE_SOURCE_DIR}/../shared")
-# [long] cases (cones, 5,000 stress frames) carry the ctest label `long`:
-# `make test` leaves them out, `make test-long` runs them.
-catch_discover_tests(elas_soc_tests TEST_SPEC "~[long]")
-catch_discover_tests(elas_soc_tests TEST_SPEC "[long]" TEST_PREFIX "long: " PROPERTIES LABELS long)
+if(TARGET elas_cv)
+  add_executable(elas_soc_tests test_axi_dma_model.cpp test_sim_soc.cpp test_pipeline.cpp)
+  target_link_libraries(elas_soc_tests PRIVATE elas_simsoc elas_cv elas_catch_main)
+  set_source_files_properties(test_axi_dma_model.cpp test_sim_soc.cpp test_pipeline.cpp PROPERTIES COMPILE_OPTIONS "${ELAS_WARNINGS}")
+  target_compile_definitions(elas_soc_tests PRIVATE ELAS_SHARED_DIR="${CMAKE_SOURCE_DIR}/../shared")
+  # [long] cases (cones, 5,000 stress frames) carry the ctest label `long`:
+  # `make test` leaves them out, `make test-long` runs them.
+  catch_discover_tests(elas_soc_tests TEST_SPEC "~[long]")
+  catch_discover_tests(elas_soc_tests TEST_SPEC "[long]" TEST_PREFIX "long: " PROPERTIES LABELS long)
+endif()
+
+# Whole frames through UioPlatform over a fake sysfs/dev tree, the SoC
+# behind the mappings (native and under qemu-arm in `make cross`).
+if(TARGET elas_fake_uio)
+  add_library(elas_uio_emulator STATIC uio_emulator.cpp)
+  target_link_libraries(elas_uio_emulator PUBLIC elas_simsoc elas_fake_uio)
+  target_compile_options(elas_uio_emulator PRIVATE ${ELAS_WARNINGS})
+  add_executable(elas_uio_frame_tests test_uio_frame.cpp)
+  target_link_libraries(elas_uio_frame_tests PRIVATE elas_uio_emulator elas_catch_main)
+  target_compile_options(elas_uio_frame_tests PRIVATE ${ELAS_WARNINGS})
+  catch_discover_tests(elas_uio_frame_tests)
+endif()
 
 if(TARGET elas-soc)
   target_link_libraries(elas-soc PRIVATE elas_simsoc)

@@ -10,10 +10,23 @@ MemoryModel::MemoryModel(std::uint64_t base, std::size_t size)
 }
 
 AxiResp MemoryModel::access(std::uint64_t addr, std::size_t bytes) const {
-  if (addr < base_ || addr + bytes > base_ + size_ || addr + bytes < addr) return AxiResp::kDecErr;
+  auto inside = [&](std::uint64_t b, std::size_t n) { return addr >= b && addr + bytes <= b + n && addr + bytes >= addr; };
+  bool mapped = inside(base_, size_);
+  for (const Region& r : external_) mapped = mapped || inside(r.base, r.size);
+  if (!mapped) return AxiResp::kDecErr;
   for (const auto& [a, n] : faulty_)
     if (addr < a + n && a < addr + bytes) return AxiResp::kSlvErr;
   return AxiResp::kOkay;
+}
+
+void MemoryModel::map_external(std::uint64_t base, std::uint8_t* host, std::size_t size) {
+  auto overlaps = [&](std::uint64_t b, std::size_t n) { return base < b + n && b < base + size; };
+  bool clash = overlaps(base_, size_);
+  for (const Region& r : external_) clash = clash || overlaps(r.base, r.size);
+  if (clash || size == 0 || !host)
+    throw driver::PlatformError("memory model: external region at " + std::to_string(base) + " of " +
+                                std::to_string(size) + " bytes overlaps the memory or is empty");
+  external_.push_back({base, host, size});
 }
 
 driver::DmaBuffer MemoryModel::buffer(const std::string& name, std::size_t bytes) {

@@ -21,7 +21,8 @@ enum class AxiResp { kOkay, kSlvErr, kDecErr };
 
 class MemoryModel {
  public:
-  // [base, base + size) decodes to DDR; everything else is DECERR.
+  // [base, base + size) decodes to DDR (and any external region);
+  // everything else is DECERR.
   MemoryModel(std::uint64_t base, std::size_t size);
 
   std::uint64_t base() const { return base_; }
@@ -31,7 +32,16 @@ class MemoryModel {
   // SLVERR inside a range marked faulty, OKAY otherwise.
   AxiResp access(std::uint64_t addr, std::size_t bytes) const;
   // Host pointer of an address that access() accepted.
-  std::uint8_t* host(std::uint64_t addr) { return mem_.get() + (addr - base_); }
+  std::uint8_t* host(std::uint64_t addr) {
+    if (addr >= base_ && addr - base_ < size_) return mem_.get() + (addr - base_);
+    for (const Region& r : external_)
+      if (addr >= r.base && addr - r.base < r.size) return r.host + (addr - r.base);
+    return nullptr;
+  }
+  // More DDR the DMAs reach, owned by someone else: the fake-UIO frame's
+  // u-dma-buf files, mapped by the emulator at their phys_addr. Must not
+  // overlap the window or another region.
+  void map_external(std::uint64_t base, std::uint8_t* host, std::size_t size);
 
   // A range whose accesses answer SLVERR (a fault test's broken slave).
   void mark_faulty(std::uint64_t addr, std::size_t bytes) { faulty_.push_back({addr, bytes}); }
@@ -50,6 +60,12 @@ class MemoryModel {
   std::uint64_t base_;
   std::size_t size_;
   std::unique_ptr<std::uint8_t, Deleter> mem_;
+  struct Region {
+    std::uint64_t base;
+    std::uint8_t* host;
+    std::size_t size;
+  };
+  std::vector<Region> external_;
   std::vector<std::pair<std::uint64_t, std::size_t>> faulty_;
   std::vector<driver::DmaBuffer> buffers_;
   std::size_t next_ = 0;

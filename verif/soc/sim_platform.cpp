@@ -2,12 +2,24 @@
 
 #include <algorithm>
 
-#include "Velas_dense128.h"
-#include "Vsupport128.h"
 #include "axil.hpp"
 #include "elas/driver/axi_dma_regs.hpp"
 
+// The verilated cores: the synthesis defaults (D = 128) unless the build
+// names others (the cross build's small models, verif/soc/CMakeLists.txt).
+#ifndef ELAS_SOC_SUPPORT_MODEL
+#define ELAS_SOC_SUPPORT_MODEL Vsupport128
+#define ELAS_SOC_DENSE_MODEL Velas_dense128
+#endif
+#define ELAS_SOC_STR(x) #x
+#define ELAS_SOC_HEADER(m) ELAS_SOC_STR(m.h)
+#include ELAS_SOC_HEADER(ELAS_SOC_SUPPORT_MODEL)
+#include ELAS_SOC_HEADER(ELAS_SOC_DENSE_MODEL)
+
 namespace elas::soc {
+
+using SupportModel = ELAS_SOC_SUPPORT_MODEL;
+using DenseModel = ELAS_SOC_DENSE_MODEL;
 
 // ---- clock groups ---------------------------------------------------------------
 
@@ -77,8 +89,8 @@ class ModelGroup : public ClockGroup {
   std::unique_ptr<M> m_;
 };
 
-using SupportGroup = ModelGroup<Vsupport128>;
-using DenseGroup = ModelGroup<Velas_dense128>;
+using SupportGroup = ModelGroup<SupportModel>;
+using DenseGroup = ModelGroup<DenseModel>;
 
 namespace {
 // Longest a busy core may go without a handshake: its flush rows (support:
@@ -161,8 +173,8 @@ SimPlatform::SimPlatform(SimConfig cfg) : cfg_(cfg), mem_(cfg.memory_base, cfg.m
     auto pair = std::make_unique<Pair>();
     auto sg = std::make_unique<SupportGroup>("elas_support" + sfx);
     auto dg = std::make_unique<DenseGroup>("elas_dense" + sfx);
-    Vsupport128& s = sg->model();
-    Velas_dense128& d = dg->model();
+    SupportModel& s = sg->model();
+    DenseModel& d = dg->model();
 
     verif::AxilPorts<std::uint8_t> sp = ELAS_AXIL_PORTS(s);
     verif::AxilPorts<std::uint8_t> dp = ELAS_AXIL_PORTS(d);
@@ -289,6 +301,38 @@ bool SimPlatform::wait_irq(const std::string& device, std::chrono::microseconds 
     step();
   }
   return irq_line(device);
+}
+
+int SimPlatform::wait_any(const std::vector<std::string>& devices, std::chrono::microseconds timeout) {
+  for (const auto& d : devices)
+    if (!irqs_.count(d)) throw driver::PlatformError("sim platform: no interrupt line named " + d);
+  const auto budget = static_cast<std::uint64_t>(static_cast<double>(timeout.count()) * cfg_.clock_hz / 1e6);
+  const std::uint64_t deadline = cycle_ + budget;
+  for (;;) {
+    for (std::size_t i = 0; i < devices.size(); ++i)
+      if (irq_line(devices[i])) return static_cast<int>(i);
+    if (cycle_ >= deadline) return -1;
+    if (!any_group_active()) {
+      cycle_ = deadline;
+      continue;
+    }
+    step();
+  }
+}
+
+void SimPlatform::advance(std::uint64_t cycles) {
+  for (std::uint64_t i = 0; i < cycles && any_group_active(); ++i) step();
+}
+
+bool SimPlatform::irq_asserted(const std::string& device) {
+  if (!irqs_.count(device)) throw driver::PlatformError("sim platform: no interrupt line named " + device);
+  return irq_line(device);
+}
+
+std::vector<std::string> SimPlatform::irq_devices() const {
+  std::vector<std::string> v;
+  for (const auto& [name, line] : irqs_) v.push_back(name);
+  return v;
 }
 
 std::uint64_t SimPlatform::now_ns() { return static_cast<std::uint64_t>(static_cast<double>(cycle_) * 1e9 / cfg_.clock_hz); }

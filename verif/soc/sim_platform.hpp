@@ -60,6 +60,7 @@ class SimPlatform : public driver::Platform {
   void sync_for_device(const driver::DmaBuffer&, std::size_t, std::size_t) override {}  // coherent model
   void sync_for_cpu(const driver::DmaBuffer&, std::size_t, std::size_t) override {}
   bool wait_irq(const std::string& device, std::chrono::microseconds timeout) override;
+  int wait_any(const std::vector<std::string>& devices, std::chrono::microseconds timeout) override;
   std::uint64_t now_ns() override;
 
   // ---- the simulation
@@ -72,6 +73,15 @@ class SimPlatform : public driver::Platform {
   MemoryModel& memory() { return mem_; }
   int allocations() const { return mem_.allocations(); }
   const SimConfig& config() const { return cfg_; }
+
+  // ---- driven from outside (the fake-UIO frame's emulator thread)
+  // Evaluates up to `cycles` clock cycles; returns at once when every clock
+  // group is gated (nothing can change until the next register access).
+  void advance(std::uint64_t cycles);
+  bool busy() const { return any_group_active(); }
+  // The level of a device's interrupt line now, and the devices that have one.
+  bool irq_asserted(const std::string& device);
+  std::vector<std::string> irq_devices() const;
 
   // ---- fault injection
   // Called for every register write to `device`: returns the value to write,

@@ -16,6 +16,7 @@
 #include "elas/synth_scene.hpp"
 #include "image_io.hpp"
 #include "sim_platform.hpp"
+#include "soc_test_helpers.hpp"
 
 namespace dma = elas::driver::axi_dma;
 namespace rm = elas::regmap;
@@ -29,11 +30,13 @@ using elas::driver::HardwareError;
 using elas::soc::SimConfig;
 using elas::soc::SimPlatform;
 
-namespace {
+using elas::soc::test::noise_image;
+using elas::soc::test::require_same;
+using elas::soc::test::run_ref;
+using elas::soc::test::shifted;
+using elas::soc::test::triangulate;
 
-std::vector<elas::Triangle> triangulate(const std::vector<elas::SupportPoint>& pts) {
-  return elas::delaunay_triangulate(pts);
-}
+namespace {
 
 struct Soc {
   explicit Soc(SimConfig c = {}, DriverOptions o = {}) : plat(c), drv(plat, o) { drv.open(); }
@@ -52,60 +55,6 @@ struct Soc {
   SimPlatform plat;
   ElasDriver drv;
 };
-
-PipelineResult run_ref(const ImageU8& l, const ImageU8& r, PipelineParams p) {
-  p.threads = 1;
-  elas::PipelineInputs in;
-  in.left = &l;
-  in.right = &r;
-  in.triangulate = triangulate;
-  return elas::run_pipeline(in, p);
-}
-
-// Sim against ref: the F4 stream, the points, the H1 masks, the prior the
-// host wrote, the F5 stream.
-void require_same(const PipelineResult& sim, const PipelineResult& ref) {
-  REQUIRE(sim.records == ref.records);
-  REQUIRE(sim.kept == ref.kept);
-  REQUIRE(sim.grid == ref.grid);
-  REQUIRE(sim.used == ref.used);
-  REQUIRE(sim.frame.words == ref.frame.words);
-  REQUIRE(sim.dense.disp.size() == ref.dense.disp.size());
-  std::size_t first = 0, diff = 0;
-  for (std::size_t i = 0; i < sim.dense.disp.size(); ++i)
-    if (sim.dense.disp[i] != ref.dense.disp[i] && diff++ == 0) first = i;
-  INFO("first differing pixel " << first % static_cast<std::size_t>(sim.width) << ","
-                                << first / static_cast<std::size_t>(sim.width));
-  REQUIRE(diff == 0);
-}
-
-ImageU8 noise_image(int w, int h, std::mt19937_64& rng, bool smooth) {
-  ImageU8 img(w, h);
-  std::uniform_int_distribution<int> v(0, 255);
-  for (int y = 0; y < h; ++y)
-    for (int x = 0; x < w; ++x) {
-      int p = v(rng);
-      if (smooth && x > 0) p = (img.at(x - 1, y) * 3 + p) / 4;
-      img.at(x, y) = static_cast<std::uint8_t>(p);
-    }
-  return img;
-}
-
-// A right image: the left shifted by a random piecewise-constant disparity.
-ImageU8 shifted(const ImageU8& l, std::mt19937_64& rng, int dmax) {
-  ImageU8 r(l.width, l.height);
-  std::uniform_int_distribution<int> dd(0, dmax), noise(-2, 2);
-  std::uniform_real_distribution<double> u(0, 1);
-  for (int y = 0; y < l.height; ++y) {
-    int d = dd(rng);
-    for (int x = 0; x < l.width; ++x) {
-      if (u(rng) < 0.03) d = dd(rng);
-      const int v = l.at(std::min(l.width - 1, x + d), y) + noise(rng);
-      r.at(x, y) = static_cast<std::uint8_t>(std::clamp(v, 0, 255));
-    }
-  }
-  return r;
-}
 
 std::string shared_dir() {
   const char* env = std::getenv("ELAS_SHARED");

@@ -173,24 +173,38 @@ void ElasDriver::check_frame(int width, int height) const {
                         std::to_string(params_->dense.grid_size) + " has " + std::to_string(cols) + " cells");
 }
 
-void ElasDriver::ensure_buffers(int width, int height) {
-  if (buf_.width == width && buf_.height == height) return;
+ElasDriver::Buffers& ElasDriver::ensure_buffers(int set, int width, int height) {
+  if (set < 0 || set > 1) throw HardwareError("driver: buffer set " + std::to_string(set) + " (0 or 1)");
+  Buffers& buf = buf_[set];
+  if (buf.width == width && buf.height == height) return buf;
   const PipelineParams& p = *params_;
   const std::size_t px = static_cast<std::size_t>(width) * height;
   const std::size_t cells = static_cast<std::size_t>(ceil_div(width, p.dense.grid_size)) *
                             static_cast<std::size_t>(ceil_div(height, p.dense.grid_size));
   const std::string& pool = dev_.buffer_pool;
-  buf_.frame = platform_.buffer(pool + "/frame", round_up(4 * px, kBufferAlign));
-  buf_.records =
-      platform_.buffer(pool + "/records", round_up(4 * max_record_words(width, height, p.support.window), kBufferAlign));
+  const std::string sfx = set == 0 ? "" : "." + std::to_string(set);
+  buf.frame = platform_.buffer(pool + "/frame" + sfx, round_up(4 * px, kBufferAlign));
+  buf.records = platform_.buffer(pool + "/records" + sfx,
+                                 round_up(4 * max_record_words(width, height, p.support.window), kBufferAlign));
   // The grid buffer is sized for the smallest G (4) so that a change of
   // GRID_SIZE never needs a new buffer.
   const std::size_t max_cells = static_cast<std::size_t>(ceil_div(width, 4)) * ceil_div(height, 4);
-  buf_.grid = platform_.buffer(pool + "/grid",
-                               round_up(8 * std::max(cells, max_cells) * grid_words(p.synth.num_disp), kBufferAlign));
-  buf_.disp = platform_.buffer(pool + "/disp", round_up(2 * px, kBufferAlign));
-  buf_.width = width;
-  buf_.height = height;
+  buf.grid = platform_.buffer(pool + "/grid" + sfx,
+                              round_up(8 * std::max(cells, max_cells) * grid_words(p.synth.num_disp), kBufferAlign));
+  buf.disp = platform_.buffer(pool + "/disp" + sfx, round_up(2 * px, kBufferAlign));
+  buf.width = width;
+  buf.height = height;
+  return buf;
+}
+
+void ElasDriver::reserve(int width, int height, int sets) {
+  if (!params_) throw HardwareError("driver: reserve before configure");
+  for (int s = 0; s < sets; ++s) ensure_buffers(s, width, height);
+}
+
+const PipelineParams& ElasDriver::params() const {
+  if (!params_) throw HardwareError("driver: not configured");
+  return *params_;
 }
 
 void ElasDriver::write_registers(RegisterWindow& core, const std::vector<RegWrite>& regs) {
@@ -221,9 +235,8 @@ void ElasDriver::check_core_status(RegisterWindow& core, const char* pass) {
                         " (DONE expected)");
 }
 
-void ElasDriver::wait_pass(const std::string& irq_device, RegisterWindow& core, const char* pass,
-                           std::initializer_list<std::pair<AxiDma*, DmaChannel>> channels) {
-  if (platform_.wait_irq(irq_device, options_.timeout)) return;
+void ElasDriver::diagnose_timeout(const std::string& irq_device, RegisterWindow& core, const char* pass,
+                                  std::initializer_list<std::pair<AxiDma*, DmaChannel>> channels) {
   // A channel whose interrupt is not the one waited for may have failed
   // (an MM2S address error stops the pass without an S2MM event).
   for (const auto& [dma, ch] : channels) dma->check(ch);
@@ -260,18 +273,54 @@ PassStats ElasDriver::read_counters(RegisterWindow& core) {
   return s;
 }
 
-std::vector<std::uint32_t> ElasDriver::support_pass(const PipelineResult& res, FrameStats& st) {
+FrameJob ElasDriver::start_support(const ImageU8& left, const ImageU8& right, int set) {
+  if (!params_) throw HardwareError("driver: run_frame before configure");
+  const PipelineParams& p = *params_;
+  FrameJob job;
+  PipelineResult& res = job.res;
+  res.width = left.width;
+  res.height = left.height;
+  validate_frame(res.width, res.height, p);
+  check_frame(res.width, res.height);
+
+  const auto t0 = std::chrono::steady_clock::now();
+  Buffers& buf = ensure_buffers(set, res.width, res.height);
+  res.frame = make_frame_buffer(left, right);
+  const std::size_t frame_bytes = 4 * res.frame.words.size();
+  std::memcpy(buf.frame.cpu, res.frame.words.data(), frame_bytes);
+  platform_.sync_for_device(buf.frame, 0, frame_bytes);
+  res.stages.push_back(
+      {"frame buffer", std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count()});
+
   const int w = res.width, h = res.height;
-  const std::size_t frame_bytes = 4 * static_cast<std::size_t>(w) * h;
-  const std::size_t record_bytes = 4 * max_record_words(w, h, params_->support.window);
-  write_registers(support_, support_registers(w, h, params_->support));
-  const std::uint64_t t0 = platform_.now_ns();
-  dma_support_.start(DmaChannel::kS2mm, buf_.records.phys, u32(record_bytes));
+  const std::size_t record_bytes = 4 * max_record_words(w, h, p.support.window);
+  job.support_set = set;
+  write_registers(support_, support_registers(w, h, p.support));
+  job.support_t0 = platform_.now_ns();
+  dma_support_.start(DmaChannel::kS2mm, buf.records.phys, u32(record_bytes));
   start_core(support_, "support");
-  dma_support_.start(DmaChannel::kMm2s, buf_.frame.phys, u32(frame_bytes));
-  wait_pass(dev_.dma_support, support_, "support",
-            {{&dma_support_, DmaChannel::kS2mm}, {&dma_support_, DmaChannel::kMm2s}});
+  dma_support_.start(DmaChannel::kMm2s, buf.frame.phys, u32(frame_bytes));
+  return job;
+}
+
+void ElasDriver::wait_support(FrameJob&) {
+  if (!platform_.wait_irq(dev_.dma_support, options_.timeout)) pass_timed_out(true);
+}
+
+void ElasDriver::pass_timed_out(bool support_pass) {
+  if (support_pass)
+    diagnose_timeout(dev_.dma_support, support_, "support",
+                     {{&dma_support_, DmaChannel::kS2mm}, {&dma_support_, DmaChannel::kMm2s}});
+  diagnose_timeout(dev_.dma_dense, dense_, "dense",
+                   {{&dma_dense_, DmaChannel::kS2mm}, {&dma_dense_, DmaChannel::kMm2s}, {&dma_grid_, DmaChannel::kMm2s}});
+}
+
+void ElasDriver::finish_support(FrameJob& job) {
+  PipelineResult& res = job.res;
+  const Buffers& buf = buf_[job.support_set];
   const std::uint64_t t1 = platform_.now_ns();
+  const std::size_t frame_bytes = 4 * static_cast<std::size_t>(res.width) * res.height;
+  const std::size_t record_bytes = 4 * max_record_words(res.width, res.height, params_->support.window);
   dma_support_.check(DmaChannel::kS2mm);
   wait_mm2s_done(dma_support_, "support");
   check_core_status(support_, "support");
@@ -280,47 +329,71 @@ std::vector<std::uint32_t> ElasDriver::support_pass(const PipelineResult& res, F
   if (got % 4 != 0 || got < 4 || got > record_bytes)
     throw HardwareError(dev_.dma_support + " S2MM: received " + std::to_string(got) + " bytes, expected 4..." +
                         std::to_string(record_bytes) + " in whole 32-bit records");
-  platform_.sync_for_cpu(buf_.records, 0, got);
-  std::vector<std::uint32_t> words(got / 4);
-  std::memcpy(words.data(), buf_.records.cpu, got);
+  platform_.sync_for_cpu(buf.records, 0, got);
+  std::vector<std::uint32_t>& words = res.records;
+  words.resize(got / 4);
+  std::memcpy(words.data(), buf.records.cpu, got);
   const std::uint32_t trailer = words.back();
   if (!is_trailer(trailer) || trailer != make_trailer(words.size() - 1))
     throw HardwareError(dev_.support + ": record stream of " + std::to_string(words.size()) + " words ends with " +
                         hex(trailer) + ", expected the trailer " + hex(make_trailer(words.size() - 1)));
 
+  FrameStats& st = job.stats;
   st.support = read_counters(support_);
-  st.support.ms = ms_between(t0, t1);
+  st.support.ms = ms_between(job.support_t0, t1);
   st.dma.push_back({dev_.dma_support + " MM2S", frame_bytes});
   st.dma.push_back({dev_.dma_support + " S2MM", got});
   dma_support_.ack(DmaChannel::kS2mm);
   dma_support_.ack(DmaChannel::kMm2s);
   support_.write32(r::REG_STATUS, kStatusEvents);
-  return words;
+  res.stages.push_back({"support pass (FPGA)", st.support.ms});
 }
 
-void ElasDriver::dense_pass(PipelineResult& res, FrameStats& st) {
+void ElasDriver::host_stages(FrameJob& job, const PipelineInputs& in, const PipelineParams& p) {
+  PipelineResult& res = job.res;
+  const auto t0 = std::chrono::steady_clock::now();
+  res.kept = unpack_records(res.records, res.width, res.height);
+  res.stages.push_back({"F4 records (unpack)",
+                        std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count()});
+  run_host_stages(res, in, p);
+}
+
+void ElasDriver::start_dense(FrameJob& job, int set) {
+  PipelineResult& res = job.res;
   const int w = res.width, h = res.height;
+  Buffers& buf = ensure_buffers(set, w, h);
+  job.dense_set = set;
   const std::size_t px = static_cast<std::size_t>(w) * h;
   const std::size_t frame_bytes = 4 * px, disp_bytes = 2 * px;
   const std::vector<std::uint64_t>& beats = res.grid.beats();
   const std::size_t grid_bytes = 8 * beats.size();
-  if (grid_bytes > buf_.grid.size)
-    throw HardwareError(buf_.grid.name + ": " + std::to_string(buf_.grid.size) + " bytes, the grid needs " +
+  if (grid_bytes > buf.grid.size)
+    throw HardwareError(buf.grid.name + ": " + std::to_string(buf.grid.size) + " bytes, the grid needs " +
                         std::to_string(grid_bytes));
-  std::memcpy(buf_.frame.cpu, res.frame.words.data(), frame_bytes);
-  std::memcpy(buf_.grid.cpu, beats.data(), grid_bytes);
-  platform_.sync_for_device(buf_.frame, 0, frame_bytes);
-  platform_.sync_for_device(buf_.grid, 0, grid_bytes);
+  std::memcpy(buf.frame.cpu, res.frame.words.data(), frame_bytes);
+  std::memcpy(buf.grid.cpu, beats.data(), grid_bytes);
+  platform_.sync_for_device(buf.frame, 0, frame_bytes);
+  platform_.sync_for_device(buf.grid, 0, grid_bytes);
 
   write_registers(dense_, dense_registers(w, h, params_->dense));
-  const std::uint64_t t0 = platform_.now_ns();
-  dma_dense_.start(DmaChannel::kS2mm, buf_.disp.phys, u32(disp_bytes));
+  job.dense_t0 = platform_.now_ns();
+  dma_dense_.start(DmaChannel::kS2mm, buf.disp.phys, u32(disp_bytes));
   start_core(dense_, "dense");
-  dma_grid_.start(DmaChannel::kMm2s, buf_.grid.phys, u32(grid_bytes));
-  dma_dense_.start(DmaChannel::kMm2s, buf_.frame.phys, u32(frame_bytes));
-  wait_pass(dev_.dma_dense, dense_, "dense",
-            {{&dma_dense_, DmaChannel::kS2mm}, {&dma_dense_, DmaChannel::kMm2s}, {&dma_grid_, DmaChannel::kMm2s}});
+  dma_grid_.start(DmaChannel::kMm2s, buf.grid.phys, u32(grid_bytes));
+  dma_dense_.start(DmaChannel::kMm2s, buf.frame.phys, u32(frame_bytes));
+}
+
+void ElasDriver::wait_dense(FrameJob&) {
+  if (!platform_.wait_irq(dev_.dma_dense, options_.timeout)) pass_timed_out(false);
+}
+
+void ElasDriver::finish_dense(FrameJob& job) {
+  PipelineResult& res = job.res;
+  const Buffers& buf = buf_[job.dense_set];
   const std::uint64_t t1 = platform_.now_ns();
+  const std::size_t px = static_cast<std::size_t>(res.width) * res.height;
+  const std::size_t frame_bytes = 4 * px, disp_bytes = 2 * px;
+  const std::size_t grid_bytes = 8 * res.grid.beats().size();
   dma_dense_.check(DmaChannel::kS2mm);
   wait_mm2s_done(dma_dense_, "dense");
   wait_mm2s_done(dma_grid_, "dense");
@@ -330,12 +403,13 @@ void ElasDriver::dense_pass(PipelineResult& res, FrameStats& st) {
   if (got != disp_bytes)
     throw HardwareError(dev_.dma_dense + " S2MM: received " + std::to_string(got) + " bytes, expected " +
                         std::to_string(disp_bytes) + " (W*H 16-bit disparities)");
-  platform_.sync_for_cpu(buf_.disp, 0, disp_bytes);
+  platform_.sync_for_cpu(buf.disp, 0, disp_bytes);
   res.dense.disp.resize(px);
-  std::memcpy(res.dense.disp.data(), buf_.disp.cpu, disp_bytes);
+  std::memcpy(res.dense.disp.data(), buf.disp.cpu, disp_bytes);
 
+  FrameStats& st = job.stats;
   st.dense = read_counters(dense_);
-  st.dense.ms = ms_between(t0, t1);
+  st.dense.ms = ms_between(job.dense_t0, t1);
   st.dma.push_back({dev_.dma_dense + " MM2S", frame_bytes});
   st.dma.push_back({dev_.dma_grid + " MM2S", grid_bytes});
   st.dma.push_back({dev_.dma_dense + " S2MM", got});
@@ -343,41 +417,24 @@ void ElasDriver::dense_pass(PipelineResult& res, FrameStats& st) {
   dma_dense_.ack(DmaChannel::kMm2s);
   dma_grid_.ack(DmaChannel::kMm2s);  // the grid DMA has no S2MM channel
   dense_.write32(r::REG_STATUS, kStatusEvents);
+  res.stages.push_back({"dense pass (FPGA)", st.dense.ms});
 }
 
 DriverResult ElasDriver::run_frame(const PipelineInputs& in) {
   if (!params_) throw HardwareError("driver: run_frame before configure");
   if (!in.left || !in.right) throw std::invalid_argument("run_frame: left and right images are required");
-  const PipelineParams& p = *params_;
-  DriverResult out;
-  PipelineResult& res = out.pipeline;
-  res.width = in.left->width;
-  res.height = in.left->height;
-  validate_frame(res.width, res.height, p);
-  check_frame(res.width, res.height);
-
-  auto wall = [] { return std::chrono::steady_clock::now(); };
-  auto lap = [&res](const char* name, std::chrono::steady_clock::time_point t0, std::chrono::steady_clock::time_point t1) {
-    res.stages.push_back({name, std::chrono::duration<double, std::milli>(t1 - t0).count()});
-  };
+  // Frame checks before anything touches the hardware.
+  validate_frame(in.left->width, in.left->height, *params_);
+  check_frame(in.left->width, in.left->height);
   try {
-    auto t0 = wall();
-    ensure_buffers(res.width, res.height);
-    res.frame = make_frame_buffer(*in.left, *in.right);
-    std::memcpy(buf_.frame.cpu, res.frame.words.data(), 4 * res.frame.words.size());
-    platform_.sync_for_device(buf_.frame, 0, 4 * res.frame.words.size());
-    lap("frame buffer", t0, wall());
-
-    res.records = support_pass(res, out.stats);
-    res.stages.push_back({"support pass (FPGA)", out.stats.support.ms});
-    t0 = wall();
-    res.kept = unpack_records(res.records, res.width, res.height);
-    lap("F4 records (unpack)", t0, wall());
-
-    run_host_stages(res, in, p);
-
-    dense_pass(res, out.stats);
-    res.stages.push_back({"dense pass (FPGA)", out.stats.dense.ms});
+    FrameJob job = start_support(*in.left, *in.right, 0);
+    wait_support(job);
+    finish_support(job);
+    host_stages(job, in, *params_);
+    start_dense(job, 0);
+    wait_dense(job);
+    finish_dense(job);
+    return {std::move(job.res), std::move(job.stats)};
   } catch (...) {
     // Leave the hardware clean for the next frame, then report.
     try {
@@ -386,7 +443,6 @@ DriverResult ElasDriver::run_frame(const PipelineInputs& in) {
     }
     throw;
   }
-  return out;
 }
 
 void ElasDriver::soft_reset(RegisterWindow& core) {

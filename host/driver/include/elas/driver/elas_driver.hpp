@@ -71,6 +71,18 @@ struct DriverResult {
   FrameStats stats;
 };
 
+// One frame on its way through the accelerators in steps (pass start,
+// completion, host stages), so that the pipelined runner
+// (frame_pipeline.hpp) can interleave the steps of several frames. The
+// buffer set of a pass is chosen by its caller: a support pass and a dense
+// pass in flight at once must use different sets.
+struct FrameJob {
+  PipelineResult res;  // fills as the steps run (as run_frame returns it)
+  FrameStats stats;
+  int support_set = 0, dense_set = 0;
+  std::uint64_t support_t0 = 0, dense_t0 = 0;  // platform time each pass was armed
+};
+
 struct DriverOptions {
   int pair = 0;
   // Longest wait for a pass's completion interrupt, on the platform's clock.
@@ -105,6 +117,36 @@ class ElasDriver {
   // (CTRL.SOFT_RESET).
   void recover();
 
+  // ---- run_frame in steps (each throws like run_frame, without recover())
+  // Asks the platform for `sets` buffer sets of a width x height frame
+  // (set 0: elas_buf{k}/frame, /records, /grid, /disp; set 1: frame.1,
+  // ...), so that a pool too small is reported before any pass starts.
+  void reserve(int width, int height, int sets);
+  // Checks the frame, builds its frame buffer and starts the support pass
+  // in buffer set `set`.
+  FrameJob start_support(const ImageU8& left, const ImageU8& right, int set);
+  // Waits for the support pass's completion interrupt; throws the timeout
+  // diagnosis (channels, core STATUS) when it does not come.
+  void wait_support(FrameJob& job);
+  // After its interrupt: checks the pass, copies the record stream out.
+  // The set is free again afterwards.
+  void finish_support(FrameJob& job);
+  // F4 unpacking and H1..H4 on the CPU: touches no hardware and no driver
+  // state, so frames' host stages may run on other threads.
+  static void host_stages(FrameJob& job, const PipelineInputs& in, const PipelineParams& p);
+  void start_dense(FrameJob& job, int set);
+  void wait_dense(FrameJob& job);
+  void finish_dense(FrameJob& job);
+  // The timeout diagnosis of a pass whose interrupt did not come in time.
+  [[noreturn]] void pass_timed_out(bool support_pass);
+  // The interrupt lines of the two passes.
+  const std::string& support_irq() const { return dev_.dma_support; }
+  const std::string& dense_irq() const { return dev_.dma_dense; }
+  const PairDevices& devices() const { return dev_; }
+  const DriverOptions& options() const { return options_; }
+  const PipelineParams& params() const;
+  Platform& platform() { return platform_; }
+
  private:
   struct Buffers {
     int width = 0, height = 0;
@@ -112,16 +154,14 @@ class ElasDriver {
   };
   CoreInfo read_info(const std::string& device, std::uint32_t expected_id);
   void check_frame(int width, int height) const;
-  void ensure_buffers(int width, int height);
+  Buffers& ensure_buffers(int set, int width, int height);
   void write_registers(RegisterWindow& core, const std::vector<RegWrite>& regs);
   void start_core(RegisterWindow& core, const char* pass);
-  void wait_pass(const std::string& irq_device, RegisterWindow& core, const char* pass,
-                 std::initializer_list<std::pair<AxiDma*, DmaChannel>> channels);
+  [[noreturn]] void diagnose_timeout(const std::string& irq_device, RegisterWindow& core, const char* pass,
+                                     std::initializer_list<std::pair<AxiDma*, DmaChannel>> channels);
   void check_core_status(RegisterWindow& core, const char* pass);
   void wait_mm2s_done(AxiDma& dma, const char* pass);
   PassStats read_counters(RegisterWindow& core);
-  std::vector<std::uint32_t> support_pass(const PipelineResult& r, FrameStats& st);
-  void dense_pass(PipelineResult& r, FrameStats& st);
   void soft_reset(RegisterWindow& core);
 
   Platform& platform_;
@@ -133,7 +173,7 @@ class ElasDriver {
   CoreInfo support_info_, dense_info_;
   bool opened_ = false;
   std::optional<PipelineParams> params_;
-  Buffers buf_;
+  Buffers buf_[2];
 };
 
 }  // namespace elas::driver

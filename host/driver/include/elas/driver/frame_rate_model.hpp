@@ -1,8 +1,10 @@
-// The frame rate a ZC706 would reach with a frame's measured figures: the
-// two accelerator passes from their cycle counters at the PL clock, bounded
-// by the DMA bytes over an HP port, and the host's stages scaled from this
-// machine to the Cortex-A9. Pipelined, support of frame k+1, host of frame k
-// and dense of frame k-1 overlap, so the slowest of the three sets the rate.
+// The frame rate a ZC706 would reach with measured figures: the two
+// accelerator passes from their cycle counters at the PL clock, bounded by
+// the DMA bytes over an HP port, and the host's stages scaled from this
+// machine to the Cortex-A9. The rate comes from the schedule the pipelined
+// driver (frame_pipeline.hpp) follows, replayed with those durations
+// (schedule_frames): support of frame k+1, host of frame k and dense of
+// frame k-1 overlap, each pass holding one of its pair's two buffer sets.
 #pragma once
 
 #include <string>
@@ -35,9 +37,51 @@ struct Zc706Model {
   std::vector<Zc706Schedule> schedules;
 };
 
-// host_ms: the frame's host-side stage times on this machine (everything
-// the ARM does per frame: frame buffer, record unpacking, H1..H4).
+// One frame's durations in a schedule, ms: `prep` is the frame buffer the
+// hardware thread builds before the support pass, `host` the host stages
+// (F4 unpacking, H1..H4) on a host thread.
+struct FrameCost {
+  double prep = 0, support = 0, host = 0, dense = 0;
+};
+
+struct ScheduleShape {
+  int pairs = 1, host_threads = 1;
+  bool pipelined = true;  // false: each frame's steps one after the other
+};
+
+struct ScheduleRun {
+  double makespan_ms = 0;  // first support start to last dense end
+  double period_ms = 0;    // mean time between consecutive results
+  double fps() const { return period_ms > 0 ? 1000.0 / period_ms : 0; }
+};
+
+// Replays FramePipeline's policy (frame k on pair k mod P, one support and
+// one dense pass per pair at a time, two buffer sets per pair, at most
+// 2P + T + 1 frames in flight, host stages oldest first on T threads,
+// dense passes in order per pair) with the given durations.
+ScheduleRun schedule_frames(const std::vector<FrameCost>& frames, const ScheduleShape& shape);
+
+// A frame's measured figures: its pass counters and its host stage times
+// on the machine that ran it.
+struct FrameFigures {
+  FrameStats stats;
+  double prep_ms = 0;  // "frame buffer"
+  double host_ms = 0;  // every other host stage
+};
+
+// A sequence's figures on the ZC706: per frame the passes from their
+// cycles (bounded by the DMA bytes), the host stages x a9_factor, then the
+// schedules (sequential; pipelined 1 pair 1 core, 1 pair 2 cores, 2 pairs
+// 2 cores). The averages of the frames fill support_ms .. host_ms_a9.
+Zc706Model model_zc706(const std::vector<FrameFigures>& frames, const Zc706Assumptions& a = {});
+
+// One frame, as a sequence of it repeated: host_ms is the frame's host-side
+// stage times on this machine (everything the ARM does per frame).
 Zc706Model model_zc706(const FrameStats& stats, double host_ms, const Zc706Assumptions& a = {});
+
+// A frame's figures from its result: the "frame buffer" stage, the other
+// host stages.
+FrameFigures frame_figures(const DriverResult& r);
 
 // Sum of a result's stage times that run on the host (every stage whose
 // name does not end in "(FPGA)").

@@ -11,6 +11,7 @@
 #include <memory>
 #include <stdexcept>
 #include <string>
+#include <vector>
 
 namespace elas::driver {
 
@@ -62,6 +63,12 @@ class Platform {
   // True if the line was asserted. The device's status must be cleared by
   // the caller before waiting for the next event.
   virtual bool wait_irq(const std::string& device, std::chrono::microseconds timeout) = 0;
+  // Waits until any of the devices' lines is asserted or `timeout` has
+  // passed; the index of an asserted device, or -1. (The pipelined driver
+  // waits for the support and dense passes of a pair at once.) The default
+  // asks each line in turn with short waits; platforms that can wait for
+  // several lines at once override it.
+  virtual int wait_any(const std::vector<std::string>& devices, std::chrono::microseconds timeout);
 
   // The platform's time: nanoseconds since an arbitrary origin.
   virtual std::uint64_t now_ns() = 0;
