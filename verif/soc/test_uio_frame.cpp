@@ -8,6 +8,7 @@
 
 #include "elas/driver/frame_pipeline.hpp"
 #include "elas/driver/uio_platform.hpp"
+#include "elas/regmap_generated.hpp"
 #include "elas/synth_scene.hpp"
 #include "soc_test_helpers.hpp"
 #include "support/fake_uio_tree.hpp"
