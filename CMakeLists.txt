@@ -31,6 +31,9 @@ if(ELAS_BUILD_TESTS)
   target_link_libraries(elas_catch_main PUBLIC Catch2::Catch2)
 endif()
 
+# The OpenCV-free board tool (also what the cross build ships).
+add_subdirectory(host/board)
+
 if(ELAS_BUILD_TOOLS)
   find_package(OpenCV REQUIRED COMPONENTS core imgproc imgcodecs)
   find_package(CLI11 REQUIRED)

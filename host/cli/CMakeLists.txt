@@ -6,5 +6,5 @@ target_include_directories(elas_cv SYSTEM PUBLIC ${OpenCV_INCLUDE_DIRS})
 target_compile_options(elas_cv PRIVATE ${ELAS_WARNINGS})
 
 add_executable(elas-soc elas_soc.cpp)
-target_link_libraries(elas-soc PRIVATE elas_cv CLI11::CLI11 fmt::fmt nlohmann_json::nlohmann_json)
+target_link_libraries(elas-soc PRIVATE elas_cv elas_cli_options CLI11::CLI11 fmt::fmt nlohmann_json::nlohmann_json)
 target_compile_options(elas-soc PRIVATE ${ELAS_WARNINGS})

@@ -19,6 +19,7 @@
 #include "elas/synth_scene.hpp"
 #include "evaluate.hpp"
 #include "image_io.hpp"
+#include "pipeline_options.hpp"
 #ifdef ELAS_HAVE_SIM
 #include "sim_platform.hpp"
 #endif
@@ -39,15 +40,10 @@ struct UsageError : std::runtime_error {
 struct MatchOptions {
   std::string left, right, out;
   std::string backend = "ref";
-  int disparities = 128;
-  std::optional<int> disp_num;
-  std::optional<int> dense_window;
+  elas::cli::PipelineOptionValues pipeline;
   double scale = 1.0;
   std::string color, gt, report, prior, dump;
   double gt_scale = 0;
-  bool lr_off = false;
-  bool support_lr_off = false;
-  std::string pen;
   elas::EvalOptions eval;
   // --backend sim
   bool model_zc706 = false;
@@ -107,24 +103,6 @@ elas::Image<float> load_gt(const std::string& path, double gt_scale, double scal
     throw UsageError(fmt::format("{}: ground truth is {}x{} (after --scale), images are {}x{}", path, gt.width,
                                  gt.height, w, h));
   return gt;
-}
-
-void parse_pen(const std::string& text, elas::DenseParams& d) {
-  std::stringstream ss(text);
-  std::string item;
-  int i = 0;
-  while (std::getline(ss, item, ',')) {
-    if (i >= 8) throw UsageError("--pen takes 8 comma-separated values, got more");
-    try {
-      std::size_t used = 0;
-      d.pen[i] = std::stoi(item, &used);
-      if (used != item.size()) throw std::invalid_argument(item);
-    } catch (const std::exception&) {
-      throw UsageError("--pen: '" + item + "' is not an integer");
-    }
-    ++i;
-  }
-  if (i != 8) throw UsageError(fmt::format("--pen takes 8 comma-separated values, got {}", i));
 }
 
 json hardware_json(const elas::driver::FrameStats& hw, const json& sim) {
@@ -218,20 +196,7 @@ BackendRun run_sim(const elas::PipelineInputs&, elas::PipelineParams, const Matc
 
 int run_match(MatchOptions& o, elas::PipelineParams& p) {
   if (!(o.scale > 0)) throw UsageError(fmt::format("--scale {} must be > 0", o.scale));
-  elas::set_disparities(p, o.disparities);
-  if (o.disp_num) p.support.disp_num = p.dense.disp_num = *o.disp_num;
-  if (o.dense_window) {
-    p.dense.window = *o.dense_window;
-    if (o.pen.empty() && p.dense.window % 2 == 1 && p.dense.window >= 3) {
-      const elas::PenaltyTable t = elas::default_penalties(p.dense.window);
-      p.dense.pen = t.pen;
-      p.dense.pen_out = t.pen_out;
-    }
-  }
-  if (!o.pen.empty()) parse_pen(o.pen, p.dense);
-  p.dense.lr_en = !o.lr_off;
-  p.support.lr_en = !o.support_lr_off;
-  elas::validate(p);
+  elas::cli::apply_pipeline_options(o.pipeline, p);
 
   elas::ImageU8 left = elas::rescale(elas::read_gray(o.left), o.scale);
   elas::ImageU8 right = elas::rescale(elas::read_gray(o.right), o.scale);
@@ -402,12 +367,7 @@ int main(int argc, char** argv) {
       ->check(CLI::IsMember({"ref"}))
       ->capture_default_str();
 #endif
-  m->add_option("--disparities", o.disparities, "D: disparity range 0..D-1 (16..256); sets DISP_NUM too")->capture_default_str();
-  m->add_option("--disp-num", o.disp_num, "DISP_NUM register below D (16..D)");
-  m->add_option("--support-window", p.support.window, "census window of the support stage (odd, 3..13)")->capture_default_str();
-  m->add_option("--dense-window", o.dense_window, "census window of the dense stage (odd, 3..9; default 5; sets the default PEN table)");
-  m->add_option("--subsample", p.host.subsample, "K: keep every K-th support point for the triangulation")->capture_default_str();
-  m->add_option("--grid", p.dense.grid_size, "G: grid cell size (GRID_SIZE, 4..64)")->capture_default_str();
+  elas::cli::add_pipeline_options(*m, p, o.pipeline);
   m->add_option("--scale", o.scale, "resample both images (and the GT) by this factor first")->capture_default_str();
   m->add_option("--color", o.color, "also write a colour-mapped disparity PNG");
   m->add_option("--gt", o.gt, "ground truth to evaluate against (KITTI 16-bit PNG, Middlebury 8-bit PNG/PGM, PFM)");
@@ -416,27 +376,8 @@ int main(int argc, char** argv) {
               "evaluation: leave rows without any estimate empty (bad), as SPEC §12's figures do");
   m->add_option("--report", o.report, "write stage times, counts and errors as JSON");
   m->add_option("--threads", p.threads, "worker threads (0 = all cores)")->capture_default_str();
-  m->add_flag("--grid-only", p.grid_only, "no triangulation: prior NONE everywhere");
   m->add_option("--prior", o.prior, "read the prior from a 16-bit PNG (mu + 1, 0 = NONE) instead of computing it");
   m->add_option("--dump", o.dump, "write the intermediates (support, consistent, records, grid, prior, dense_raw, disparity)");
-  auto* adv = m->add_option_group("pipeline registers", "SPEC §11 run-time parameters");
-  adv->add_option("--min-candidates", p.support.min_candidates, "MIN_CANDIDATES (2..D)")->capture_default_str();
-  adv->add_option("--m2-excl", p.support.m2_excl, "M2_EXCL: neighbours of d1 excluded from m2 (0..2)")->capture_default_str();
-  adv->add_option("--ratio", p.support.ratio, "RATIO: accept iff 256 m1 < RATIO m2; 0 = shift-sum test")->capture_default_str();
-  adv->add_flag("--no-support-lr", o.support_lr_off, "SUPPORT_LR_EN = 0: no support left-right check");
-  adv->add_option("--support-lr-thresh", p.support.lr_thresh, "SUPPORT_LR_THRESH: |dRs(x - d1) - d1| allowed")->capture_default_str();
-  adv->add_option("--incon-win", p.synth.incon_win, "INCON_WIN: consistency window half-size (synthesis)")->capture_default_str();
-  adv->add_option("--incon-thresh", p.support.incon_thresh, "INCON_THRESH")->capture_default_str();
-  adv->add_option("--min-support", p.support.min_support, "MIN_SUPPORT")->capture_default_str();
-  adv->add_option("--redun-dist", p.support.redun_dist, "REDUN_DIST (0 = off, max 8)")->capture_default_str();
-  adv->add_option("--redun-thresh", p.support.redun_thresh, "REDUN_THRESH")->capture_default_str();
-  adv->add_option("--plane-radius", p.dense.plane_radius, "PLANE_RADIUS (0..7)")->capture_default_str();
-  adv->add_option("--pen", o.pen, "PEN[0..7] as 8 comma-separated values (default 0,5,9,13,15,16,16,16 for Wd 5)");
-  adv->add_option("--pen-out", p.dense.pen_out, "PEN_OUT: cost added outside the plane band")->capture_default_str();
-  adv->add_flag("--no-lr", o.lr_off, "LR_EN = 0: no left-right check");
-  adv->add_option("--lr-thresh", p.dense.lr_thresh, "LR_THRESH")->capture_default_str();
-  adv->add_flag("--corners", p.host.corners, "add the four image corners to the support set");
-  adv->add_flag("--grid-diffusion", p.host.grid_diffusion, "OR each grid mask with its 3x3 neighbours");
 
   // ---- eval ----
   std::string e_disp, e_gt;

@@ -182,13 +182,6 @@ void write_gray(const std::string& path, const ImageU8& img) {
   write_encoded(path, m);
 }
 
-Image<std::uint16_t> kitti_from_disp16(const std::vector<std::uint16_t>& disp, int w, int h) {
-  Image<std::uint16_t> img(w, h, 0);
-  for (std::size_t i = 0; i < disp.size(); ++i)
-    if (disp[i] != kDispInvalid) img.px[i] = static_cast<std::uint16_t>(disp[i] * 16);  // 16 d + f -> 256 d
-  return img;
-}
-
 Image<std::uint16_t> png_from_sparse(const SparseMap& m) {
   Image<std::uint16_t> img(m.width, m.height, 0);
   for (std::size_t i = 0; i < m.px.size(); ++i)

@@ -37,8 +37,6 @@ Image<float> read_kitti_disparity(const std::string& path);
 void write_png16(const std::string& path, const Image<std::uint16_t>& img);
 // Writes an 8-bit grey PNG (atomically, like write_png16).
 void write_gray(const std::string& path, const ImageU8& img);
-// DISP16 words -> KITTI PNG values (256 d, 0 invalid).
-Image<std::uint16_t> kitti_from_disp16(const std::vector<std::uint16_t>& disp, int w, int h);
 // Sparse map -> 16-bit PNG values d + 1, 0 = none.
 Image<std::uint16_t> png_from_sparse(const SparseMap& m);
 // 16-bit PNG (d + 1, 0 = none) -> sparse map; checks the size.

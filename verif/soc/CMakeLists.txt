@@ -52,6 +52,12 @@ if(TARGET elas-soc)
   target_link_libraries(elas-soc PRIVATE elas_simsoc)
   target_compile_definitions(elas-soc PRIVATE ELAS_HAVE_SIM=1)
 endif()
+# elas-board's `--backend sim` with the synthesis-default cores (not the
+# cross build's small ones: the board has the real hardware).
+if(TARGET elas-board AND TARGET elas_vsupport)
+  target_link_libraries(elas-board PRIVATE elas_simsoc)
+  target_compile_definitions(elas-board PRIVATE ELAS_HAVE_SIM=1)
+endif()
 
 if(TARGET elas-soc)
   add_test(NAME cli.backend_sim

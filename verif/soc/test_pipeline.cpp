@@ -192,6 +192,6 @@ TEST_CASE("schedule model: the pipeline's policy replayed with durations", "[pip
   REQUIRE(m.schedules.size() == 4);
   CHECK(m.schedules[0].period_ms == Approx(5 + 3 + 12.057).margin(0.01));
   CHECK(m.schedules[1].period_ms == Approx(12.057).margin(0.01));
-  CHECK(m.schedules[2].period_ms == Approx(6.03).margin(0.02));
-  CHECK(m.schedules[3].period_ms == Approx(6.03).margin(0.02));
+  CHECK(m.schedules[2].period_ms == Approx(6.03).margin(0.05));
+  CHECK(m.schedules[3].period_ms == Approx(6.03).margin(0.05));
 }

@@ -252,7 +252,9 @@ void FramePipeline::run(const std::function<bool(StereoFrame&)>& next,
         std::uint64_t deadline = passes.front().deadline_ns;
         for (const Pass& x : passes) deadline = std::min(deadline, x.deadline_ns);
         const std::uint64_t now = plat.now_ns();
-        auto wait = std::chrono::microseconds(now >= deadline ? 0 : (deadline - now) / 1000);
+        // Rounded up: a wait that ends short of the deadline would find it
+        // not passed and wait 0 again without the platform's time moving.
+        auto wait = std::chrono::microseconds(now >= deadline ? 0 : (deadline - now + 999) / 1000);
         bool hosts_running;
         {
           std::lock_guard<std::mutex> l(mu);

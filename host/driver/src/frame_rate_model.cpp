@@ -135,7 +135,16 @@ ScheduleRun schedule_frames(const std::vector<FrameCost>& frames, const Schedule
     }
   }
   run.makespan_ms = end.back();
-  run.period_ms = n > 1 ? (end.back() - end.front()) / static_cast<double>(n - 1) : end.back();
+  // The steady state: the second half of the results over the time since
+  // the first half was out (the pipeline's fill left out; results of two
+  // host threads come in pairs, so the span runs from the end of a group
+  // to the end of one). Short sequences: everything from the start.
+  if (n >= 4) {
+    const std::size_t h = n / 2;
+    run.period_ms = (end.back() - end[h - 1]) / static_cast<double>(n - h);
+  } else {
+    run.period_ms = end.back() / static_cast<double>(n);
+  }
   return run;
 }
 

@@ -14,6 +14,13 @@ namespace elas {
 
 constexpr std::uint16_t kDispInvalid = 0xFFFF;
 inline std::uint16_t disp16(int d) { return d < 0 ? kDispInvalid : static_cast<std::uint16_t>(d * 16); }
+// DISP16 words -> KITTI PNG values (256 d, 0 invalid): what every tool writes.
+inline Image<std::uint16_t> kitti_from_disp16(const std::vector<std::uint16_t>& disp, int w, int h) {
+  Image<std::uint16_t> img(w, h, 0);
+  for (std::size_t i = 0; i < disp.size(); ++i)
+    if (disp[i] != kDispInvalid) img.px[i] = static_cast<std::uint16_t>(disp[i] * 16);  // 16 d + f -> 256 d
+  return img;
+}
 
 struct DenseResult {
   SparseMap left_raw;                // dL before the LR check

@@ -51,7 +51,7 @@ struct ScheduleShape {
 
 struct ScheduleRun {
   double makespan_ms = 0;  // first support start to last dense end
-  double period_ms = 0;    // mean time between consecutive results
+  double period_ms = 0;    // mean time between consecutive results, second half of the frames
   double fps() const { return period_ms > 0 ? 1000.0 / period_ms : 0; }
 };
 

@@ -1,0 +1,43 @@
+// Files of the board tool, without OpenCV: grey images from PNG (libpng)
+// and binary PGM (a strict reader), 16-bit disparity PNGs, text, and the
+// KITTI sequence layout. Colour becomes grey exactly as the OpenCV edge of
+// elas-soc converts it (cv::cvtColor BGR2GRAY's fixed-point weights, 16-bit
+// samples to 8 bits by /257 with rounding), so both tools match the same
+// pixels.
+#pragma once
+
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+#include "elas/image.hpp"
+
+namespace elas::board {
+
+// Errors about a file: the message names the file and the reason.
+class FileError : public std::runtime_error {
+ public:
+  using std::runtime_error::runtime_error;
+};
+
+// A PNG (grey, grey+alpha, RGB, RGBA, palette; 1..16 bits) or a binary
+// PGM (P5, maxval 255 or 65535) as 8-bit grey.
+ImageU8 read_gray(const std::string& path);
+// A 16-bit grey PNG, written to a temporary name and renamed: a failed
+// write leaves no file under `path`.
+void write_png16(const std::string& path, const Image<std::uint16_t>& img);
+// A 16-bit grey PNG as written by write_png16 or OpenCV (for the tests).
+Image<std::uint16_t> read_png16(const std::string& path);
+// Text, written atomically like write_png16.
+void write_text(const std::string& path, const std::string& text);
+// Creates a directory and its parents; FileError naming it.
+void make_dirs(const std::string& dir);
+
+// A KITTI sequence directory: image_2/ (left) and image_3/ (right) with
+// the same file names (.png or .pgm), sorted by name.
+struct SequenceFrame {
+  std::string name, left, right;
+};
+std::vector<SequenceFrame> list_kitti_sequence(const std::string& dir);
+
+}  // namespace elas::board
