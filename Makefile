@@ -46,8 +46,9 @@ check-primitives:
 lint:
 	@scripts/lint.sh
 
-# The OpenCV-free core (reference model, geometry) and its tests for the
-# Zynq's Cortex-A9, run under qemu-arm.
+# The OpenCV-free core, the driver, elas-board and their tests for the
+# Zynq's Cortex-A9, every test run under qemu-arm (the fake-UIO frame with
+# a small synthesis of the cores, D = 64).
 cross:
 	@scripts/install-deps.sh --cross
 	cmake -S . -B build-arm $(CMAKE_GEN) -DCMAKE_TOOLCHAIN_FILE=cmake/toolchain-armhf.cmake -DCMAKE_BUILD_TYPE=Release

@@ -1,5 +1,5 @@
-# Cross-compiling the OpenCV-free core (reference model, geometry, driver)
-# for the Zynq-7000's Cortex-A9:
+# Cross-compiling the OpenCV-free core (reference model, geometry, driver),
+# elas-board and their tests for the Zynq-7000's Cortex-A9:
 #   cmake -S . -B build-arm -DCMAKE_TOOLCHAIN_FILE=cmake/toolchain-armhf.cmake
 # Tests run under qemu-arm (no binfmt needed). For production, set
 # CMAKE_SYSROOT to the PetaLinux SDK sysroot so glibc matches the board.
@@ -15,6 +15,8 @@ set(CMAKE_FIND_ROOT_PATH_MODE_PROGRAM NEVER)
 set(CMAKE_FIND_ROOT_PATH_MODE_LIBRARY ONLY)
 set(CMAKE_FIND_ROOT_PATH_MODE_INCLUDE ONLY)
 set(CMAKE_FIND_ROOT_PATH_MODE_PACKAGE ONLY)
-# The host tools (OpenCV) and the verilated models stay on the build machine.
+# The OpenCV tools stay on the build machine; the board gets elas-board.
+# Of the verilated models only verif/soc's small synthesis (D = 64) is
+# built, for the fake-UIO frame under qemu-arm.
 set(ELAS_BUILD_TOOLS OFF CACHE BOOL "" FORCE)
-set(ELAS_BUILD_VERIF OFF CACHE BOOL "" FORCE)
+set(ELAS_VERIF_SUBDIRS "soc" CACHE STRING "verif/ subdirectories to build")

@@ -4,9 +4,12 @@
 set -euo pipefail
 
 packages=(verilator yosys g++ make cmake ninja-build catch2 libfmt-dev libopencv-dev
-          libcli11-dev nlohmann-json3-dev opencv-doc)
+          libcli11-dev nlohmann-json3-dev opencv-doc libpng-dev)
+cross=false
 if [[ "${1:-}" == "--cross" ]]; then
-  packages+=(g++-arm-linux-gnueabihf qemu-user)
+  cross=true
+  # libpng-dev:armhf for elas-board: a Debian multiarch package
+  packages+=(g++-arm-linux-gnueabihf qemu-user libpng-dev:armhf)
 fi
 
 missing=()
@@ -27,6 +30,7 @@ if [[ $(id -u) -ne 0 ]]; then
     SUDO=sudo
   else
     echo "deps: not root. Run as root:" >&2
+    if $cross; then echo "  sudo dpkg --add-architecture armhf" >&2; fi
     echo "  sudo apt-get update && sudo apt-get install -y --no-install-recommends ${missing[*]}" >&2
     exit 1
   fi
@@ -34,6 +38,9 @@ else
   SUDO=
 fi
 export DEBIAN_FRONTEND=noninteractive
+if $cross && ! dpkg --print-foreign-architectures | grep -qx armhf; then
+  $SUDO dpkg --add-architecture armhf
+fi
 $SUDO apt-get update -q
 # --no-install-recommends: otherwise OpenCV pulls in a Java runtime.
 $SUDO apt-get install -y -q --no-install-recommends "${missing[@]}"

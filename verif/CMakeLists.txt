@@ -46,7 +46,7 @@ endforeach()
 # The RTL's vendor-primitive branches (what synthesis builds) against the
 # behavioural models simulated above: SAT proofs with Yosys's cell models.
 find_program(ELAS_YOSYS yosys)
-if(ELAS_YOSYS)
+if(ELAS_YOSYS AND NOT CMAKE_CROSSCOMPILING)
   add_test(NAME rtl.primitives_equiv
            COMMAND bash ${CMAKE_SOURCE_DIR}/scripts/check-primitives-equiv.sh --quick)
 endif()

@@ -12,6 +12,7 @@ else()
   file(GLOB ELAS_SOC_COMMON_RTL ${ELAS_RTL_DIR}/common/*.sv)
   file(GLOB ELAS_SOC_SUPPORT_RTL ${ELAS_RTL_DIR}/support/*.sv)
   file(GLOB ELAS_SOC_DENSE_RTL ${ELAS_RTL_DIR}/dense/*.sv)
+  list(FILTER ELAS_SOC_COMMON_RTL EXCLUDE REGEX "_pkg\\.sv$")  # elas_verilate adds the packages
   add_library(elas_simsoc STATIC ${ELAS_SIMSOC_SOURCES})
   target_link_libraries(elas_simsoc PUBLIC elas_driver elas_verif_common Threads::Threads)
   target_include_directories(elas_simsoc SYSTEM PUBLIC ${VERILATOR_ROOT}/include ${VERILATOR_ROOT}/include/vltstd)
