@@ -10,7 +10,6 @@
 #include <cstdio>
 #include <cstring>
 #include <filesystem>
-#include <functional>
 #include <memory>
 
 namespace elas::board {
@@ -166,34 +165,12 @@ ImageU8 read_pgm(const std::string& path, std::FILE* f) {
   return img;
 }
 
-void atomic_replace(const std::string& path, const std::function<void(std::FILE*)>& write) {
-  const fs::path target(path);
-  const fs::path tmp = target.parent_path() / (".tmp-" + target.filename().string());
-  {
-    File f(std::fopen(tmp.string().c_str(), "wb"));
-    if (!f) throw FileError(path + ": cannot write (" + std::strerror(errno) + ")");
-    try {
-      write(f.get());
-    } catch (...) {
-      f.reset();
-      std::remove(tmp.string().c_str());
-      throw;
-    }
-    if (std::fflush(f.get()) != 0 || std::ferror(f.get())) {
-      f.reset();
-      std::remove(tmp.string().c_str());
-      throw FileError(path + ": write failed (disk full?)");
-    }
-  }
-  std::error_code ec;
-  fs::rename(tmp, target, ec);
-  if (ec) {
-    fs::remove(tmp, ec);
-    throw FileError(path + ": cannot write (" + ec.message() + ")");
-  }
+void append_bytes(png_structp png, png_bytep data, png_size_t n) {
+  static_cast<std::string*>(png_get_io_ptr(png))->append(reinterpret_cast<const char*>(data), n);
 }
+void flush_nothing(png_structp) {}
 
-bool encode_png16(std::FILE* f, PngError& err, const Image<std::uint16_t>& img) {
+bool encode_png16(std::string& out, PngError& err, const Image<std::uint16_t>& img) {
   png_structp png = png_create_write_struct(PNG_LIBPNG_VER_STRING, &err, on_png_error, on_png_warning);
   if (!png) return false;
   png_infop info = png_create_info_struct(png);
@@ -202,7 +179,7 @@ bool encode_png16(std::FILE* f, PngError& err, const Image<std::uint16_t>& img) 
     png_destroy_write_struct(&png, info ? &info : nullptr);
     return false;
   }
-  png_init_io(png, f);
+  png_set_write_fn(png, &out, append_bytes, flush_nothing);
   png_set_IHDR(png, info, static_cast<png_uint_32>(img.width), static_cast<png_uint_32>(img.height), 16,
                PNG_COLOR_TYPE_GRAY, PNG_INTERLACE_NONE, PNG_COMPRESSION_TYPE_DEFAULT, PNG_FILTER_TYPE_DEFAULT);
   png_write_info(png, info);
@@ -231,10 +208,10 @@ ImageU8 read_gray(const std::string& path) {
 }
 
 void write_png16(const std::string& path, const Image<std::uint16_t>& img) {
-  atomic_replace(path, [&](std::FILE* f) {
-    PngError err;
-    if (!encode_png16(f, err, img)) throw FileError(path + ": PNG encoding failed (" + err.message + ")");
-  });
+  std::string bytes;
+  PngError err;
+  if (!encode_png16(bytes, err, img)) throw FileError(path + ": PNG encoding failed (" + err.message + ")");
+  write_file_atomic(path, bytes);
 }
 
 Image<std::uint16_t> read_png16(const std::string& path) {
@@ -251,16 +228,6 @@ Image<std::uint16_t> read_png16(const std::string& path) {
   Image<std::uint16_t> img(w, h, 0);
   std::memcpy(img.px.data(), data.data(), 2 * img.px.size());
   return img;
-}
-
-void write_text(const std::string& path, const std::string& text) {
-  atomic_replace(path, [&](std::FILE* f) { std::fwrite(text.data(), 1, text.size(), f); });
-}
-
-void make_dirs(const std::string& dir) {
-  std::error_code ec;
-  fs::create_directories(dir, ec);
-  if (ec || !fs::is_directory(dir)) throw FileError(dir + ": cannot create the directory (" + ec.message() + ")");
 }
 
 std::vector<SequenceFrame> list_kitti_sequence(const std::string& dir) {

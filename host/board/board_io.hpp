@@ -6,32 +6,24 @@
 // pixels.
 #pragma once
 
-#include <stdexcept>
 #include <string>
 #include <vector>
 
+#include "elas/files.hpp"
 #include "elas/image.hpp"
 
 namespace elas::board {
 
-// Errors about a file: the message names the file and the reason.
-class FileError : public std::runtime_error {
- public:
-  using std::runtime_error::runtime_error;
-};
+using elas::FileError;  // every error here names its file
 
 // A PNG (grey, grey+alpha, RGB, RGBA, palette; 1..16 bits) or a binary
 // PGM (P5, maxval 255 or 65535) as 8-bit grey.
 ImageU8 read_gray(const std::string& path);
-// A 16-bit grey PNG, written to a temporary name and renamed: a failed
-// write leaves no file under `path`.
+// A 16-bit grey PNG, written atomically (elas/files.hpp): a failed write
+// leaves no file under `path`.
 void write_png16(const std::string& path, const Image<std::uint16_t>& img);
 // A 16-bit grey PNG as written by write_png16 or OpenCV (for the tests).
 Image<std::uint16_t> read_png16(const std::string& path);
-// Text, written atomically like write_png16.
-void write_text(const std::string& path, const std::string& text);
-// Creates a directory and its parents; FileError naming it.
-void make_dirs(const std::string& dir);
 
 // A KITTI sequence directory: image_2/ (left) and image_3/ (right) with
 // the same file names (.png or .pgm), sorted by name.

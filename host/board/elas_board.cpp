@@ -10,6 +10,7 @@
 #include <chrono>
 #include <cstdio>
 #include <filesystem>
+#include <functional>
 #include <memory>
 #include <nlohmann/json.hpp>
 #include <optional>
@@ -50,7 +51,7 @@ struct BoardOptions {
 #endif
   elas::cli::PipelineOptionValues pipeline;
   int pairs = 1, host_threads = 2, limit = 0;
-  bool no_pipeline = false, quiet = false;
+  bool no_pipeline = false, quiet = false, probe = false;
   double timeout_ms = 500;
   double a9_factor = -1;  // default: 1 on the board (measured there), the A9 factor elsewhere
   double sim_wait_states = 0;
@@ -210,8 +211,8 @@ std::unique_ptr<drv::Platform> make_platform(const BoardOptions& o) {
 int run(const BoardOptions& o, elas::PipelineParams p) {
   elas::cli::apply_pipeline_options(o.pipeline, p);
   const Job job = plan(o);
-  if (job.sequence) elas::board::make_dirs(o.out);
-  else if (!fs::path(o.out).parent_path().empty()) elas::board::make_dirs(fs::path(o.out).parent_path().string());
+  if (job.sequence) elas::make_dirs(o.out);
+  else if (!fs::path(o.out).parent_path().empty()) elas::make_dirs(fs::path(o.out).parent_path().string());
 
   elas::PipelineInputs tmpl;
   tmpl.triangulate = [](const std::vector<elas::SupportPoint>& pts) { return elas::delaunay_triangulate(pts); };
@@ -240,21 +241,27 @@ int run(const BoardOptions& o, elas::PipelineParams p) {
 
   const auto t0 = std::chrono::steady_clock::now();
   std::optional<std::size_t> failed;
+  // Frame after frame (ref, --no-pipeline): load, run, finish.
+  auto one_by_one = [&](const std::function<void(const drv::StereoFrame&, const elas::PipelineInputs&)>& run_one) {
+    for (; next < job.frames.size(); ++next) {
+      failed = next;
+      const drv::StereoFrame f = load(job.frames[next]);
+      elas::PipelineInputs in = tmpl;
+      in.left = &f.left;
+      in.right = &f.right;
+      run_one(f, in);
+    }
+    failed.reset();
+  };
   try {
     if (o.backend == "ref") {
-      for (; next < job.frames.size(); ++next) {
-        failed = next;
-        const drv::StereoFrame f = load(job.frames[next]);
-        elas::PipelineInputs in = tmpl;
-        in.left = &f.left;
-        in.right = &f.right;
+      one_by_one([&](const drv::StereoFrame& f, const elas::PipelineInputs& in) {
         const auto a = std::chrono::steady_clock::now();
         const elas::PipelineResult r = elas::run_pipeline(in, p);
         FrameRow row = row_of(next, f.name, r);
         row.host_ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - a).count();
         finish(next, r, std::move(row));
-      }
-      failed.reset();
+      });
     } else {
       std::unique_ptr<drv::Platform> plat = make_platform(o);
       std::vector<std::unique_ptr<drv::ElasDriver>> drivers;
@@ -273,18 +280,12 @@ int run(const BoardOptions& o, elas::PipelineParams p) {
         ptrs.push_back(drivers.back().get());
       }
       if (o.no_pipeline) {
-        for (; next < job.frames.size(); ++next) {
-          failed = next;
-          const drv::StereoFrame f = load(job.frames[next]);
-          elas::PipelineInputs in = tmpl;
-          in.left = &f.left;
-          in.right = &f.right;
+        one_by_one([&](const drv::StereoFrame& f, const elas::PipelineInputs& in) {
           drv::DriverResult r = drivers.front()->run_frame(in);
           FrameRow row = row_of(next, f.name, r.pipeline);
           row.hw = drv::frame_figures(r);
           finish(next, r.pipeline, std::move(row));
-        }
-        failed.reset();
+        });
       } else {
         drv::PipelineOptions po;
         po.host_threads = o.host_threads;
@@ -354,9 +355,42 @@ int run(const BoardOptions& o, elas::PipelineParams p) {
   for (const auto& r : rows) per.push_back(row_json(r));
   report["per_frame"] = per;
   if (job.sequence || !o.csv.empty())
-    elas::board::write_text(o.csv.empty() ? (fs::path(o.out) / "times.csv").string() : o.csv, csv);
-  if (!o.report.empty()) elas::board::write_text(o.report, report.dump(2) + "\n");
+    elas::write_text(o.csv.empty() ? (fs::path(o.out) / "times.csv").string() : o.csv, csv);
+  if (!o.report.empty()) elas::write_text(o.report, report.dump(2) + "\n");
   std::printf("wrote %s\n", o.out.c_str());
+  return 0;
+}
+
+// --probe: the devices each pair needs, the cores' identification, and
+// whether the u-dma-buf holds two buffer sets at MaxWidth x MaxHeight.
+int probe(const BoardOptions& o, elas::PipelineParams p) {
+  std::unique_ptr<drv::Platform> plat = make_platform(o);
+  auto* uio = dynamic_cast<drv::UioPlatform*>(plat.get());
+  if (uio) {
+    std::printf("UIO devices:");
+    for (const auto& n : uio->nodes()) std::printf(" %s=%s", n.node.c_str(), n.name.c_str());
+    std::printf("\n");
+  }
+  for (int k = 0; k < o.pairs; ++k) {
+    drv::DriverOptions d;
+    d.pair = k;
+    const drv::PairDevices dev = drv::PairDevices::of(k);
+    if (uio)
+      for (const std::string& n : {dev.support, dev.dense, dev.dma_support, dev.dma_dense, dev.dma_grid})
+        std::printf("  %-18s %s\n", n.c_str(), uio->node_of(n).c_str());
+    drv::ElasDriver drv(*plat, d);
+    drv.open();
+    for (const drv::CoreInfo* c : {&drv.support_info(), &drv.dense_info()})
+      std::printf("  %-18s ID 0x%08X VERSION 0x%08X MAX_WIDTH %u MAX_HEIGHT %u NUM_DISP %u WINDOW %u\n",
+                  c->device.c_str(), c->id, c->version, c->max_width, c->max_height, c->num_disp, c->window);
+    p.support.lr_en = false;  // only the buffers are checked here
+    drv.configure(drv.adopt_hardware(p));
+    const elas::PipelineParams& hw = drv.params();
+    drv.reserve(hw.synth.max_width, hw.synth.max_height, 2);
+    std::printf("  %-18s two buffer sets for %dx%d fit\n", dev.buffer_pool.c_str(), hw.synth.max_width,
+                hw.synth.max_height);
+  }
+  std::printf("probe: ok\n");
   return 0;
 }
 
@@ -367,11 +401,10 @@ int main(int argc, char** argv) {
   app.set_version_flag("--version", "elas-board 0.1.0");
   BoardOptions o;
   elas::PipelineParams p;
-  app.add_option("LEFT", o.left, "left image (PNG or binary PGM), or a KITTI sequence directory (image_2/, image_3/)")
-      ->required();
+  app.add_option("LEFT", o.left, "left image (PNG or binary PGM), or a KITTI sequence directory (image_2/, image_3/)");
   app.add_option("RIGHT", o.right, "right image (not with a sequence directory)");
-  app.add_option("-o,--output", o.out, "disparity PNG (KITTI 16-bit: 256 d, 0 = invalid); a directory for a sequence")
-      ->required();
+  app.add_option("-o,--output", o.out, "disparity PNG (KITTI 16-bit: 256 d, 0 = invalid); a directory for a sequence");
+  app.add_flag("--probe", o.probe, "check the board: devices, the cores' ID registers, the u-dma-buf sizes; no frame");
   app.add_option("--report", o.report, "write per-frame figures, the measured and modeled frame rates as JSON");
   app.add_option("--csv", o.csv, "per-frame CSV of times (a sequence writes OUT/times.csv by default)");
 #ifdef ELAS_HAVE_SIM
@@ -404,13 +437,15 @@ int main(int argc, char** argv) {
     return rc == 0 ? 0 : kExitBadInput;
   }
   try {
+    if (o.probe) return probe(o, p);
+    if (o.left.empty() || o.out.empty()) throw UsageError("LEFT and -o,--output are required (or --probe)");
     return run(o, p);
   } catch (const drv::PlatformError& e) {
     std::fprintf(stderr, "elas-board: hardware: %s\n", e.what());
     return kExitHardware;
   } catch (const std::exception& e) {
     const bool param = dynamic_cast<const elas::ParamError*>(&e) != nullptr;
-    const bool bad = param || dynamic_cast<const elas::board::FileError*>(&e) ||
+    const bool bad = param || dynamic_cast<const elas::FileError*>(&e) ||
                      dynamic_cast<const std::invalid_argument*>(&e);
     std::fprintf(stderr, "elas-board: %s%s\n", param ? "invalid parameter: " : bad ? "" : "internal error: ", e.what());
     return bad ? kExitBadInput : 1;

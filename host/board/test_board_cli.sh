@@ -117,6 +117,10 @@ printf 'root = %s\n' "$work/fake" > "$work/board.conf"
 err=$(eb "$work/l.pgm" "$work/r.pgm" -o "$work/u.png" --backend uio --uio-config "$work/board.conf" 2>&1 >/dev/null); rc=$?
 [[ $rc -eq 3 && $err == *"elas_support0: no UIO device of this name"* && $err == *"found: axi_gpio (uio0)"* && ! -e $work/u.png ]] \
   && ok || fail "no devices: exit $rc, '$err'"
+err=$(eb --probe --backend uio --uio-config "$work/board.conf" 2>&1 >/dev/null); rc=$?
+[[ $rc -eq 3 && $err == *"elas_support0: no UIO device of this name"* ]] && ok || fail "--probe without devices: exit $rc, '$err'"
+err=$(eb -o "$work/u.png" 2>&1 >/dev/null); rc=$?
+[[ $rc -eq 2 && $err == *"LEFT and -o,--output are required"* ]] && ok || fail "no LEFT: exit $rc, '$err'"
 printf 'root = %s\n' "$work/nothing" > "$work/board2.conf"
 err=$(eb "$work/l.pgm" "$work/r.pgm" -o "$work/u.png" --backend uio --uio-config "$work/board2.conf" 2>&1 >/dev/null); rc=$?
 [[ $rc -eq 3 && $err == *"CONFIG_UIO_PDRV_GENIRQ"* ]] && ok || fail "no UIO: exit $rc, '$err'"
@@ -126,6 +130,9 @@ err=$(eb "$work/l.pgm" "$work/r.pgm" -o "$work/u.png" --backend uio --uio-config
 
 # ---- the simulated SoC, where this build has it
 if grep -q 'sim = the simulated SoC' <<<"$help"; then
+  out=$(eb --probe --backend sim 2>&1); rc=$?
+  [[ $rc -eq 0 && $out == *"elas_support0"*"ID 0x454C5355"* && $out == *"two buffer sets for 2048x2047 fit"* ]] \
+    && ok || fail "--probe on the simulated SoC: exit $rc, '$out'"
   for shape in "--no-pipeline" "--host-threads 2" "--pairs 2 --host-threads 2"; do
     # shellcheck disable=SC2086
     if eb "$work/seq" -o "$work/sim-out" --backend sim --disparities 128 --disp-num 32 --no-support-lr --quiet $shape \

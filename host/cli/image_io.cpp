@@ -66,30 +66,6 @@ Image<float> read_pfm(const std::string& path) {
   return gt;
 }
 
-// Writes bytes to a temporary file beside the target, then renames it, so a
-// failed run never leaves a half-written file under the final name.
-void atomic_write(const std::string& path, const std::string& bytes) {
-  const fs::path target(path);
-  const fs::path tmp = target.parent_path() / (".tmp-" + target.filename().string());
-  {
-    std::ofstream f(tmp, std::ios::binary | std::ios::trunc);
-    if (!f) throw FileError(path + ": cannot write (directory missing or not writable)");
-    f.write(bytes.data(), static_cast<std::streamsize>(bytes.size()));
-    f.close();
-    if (!f) {
-      std::error_code ec;
-      fs::remove(tmp, ec);
-      throw FileError(path + ": write failed (disk full?)");
-    }
-  }
-  std::error_code ec;
-  fs::rename(tmp, target, ec);
-  if (ec) {
-    fs::remove(tmp, ec);
-    throw FileError(path + ": cannot write (" + ec.message() + ")");
-  }
-}
-
 void write_encoded(const std::string& path, const cv::Mat& m) {
   std::vector<std::uint8_t> buf;
   try {
@@ -97,7 +73,7 @@ void write_encoded(const std::string& path, const cv::Mat& m) {
   } catch (const cv::Exception& e) {
     throw FileError(path + ": PNG encoding failed (" + e.what() + ")");
   }
-  atomic_write(path, std::string(buf.begin(), buf.end()));
+  write_file_atomic(path, std::string(buf.begin(), buf.end()));
 }
 
 }  // namespace
@@ -222,14 +198,5 @@ void write_color(const std::string& path, const std::vector<std::uint16_t>& disp
   write_encoded(path, colour);
 }
 
-void make_dirs(const std::string& dir) {
-  std::error_code ec;
-  fs::create_directories(dir, ec);
-  if (ec || !fs::is_directory(dir)) throw FileError(dir + ": cannot create directory (" + ec.message() + ")");
-}
-
-void write_text(const std::string& path, const std::string& text) {
-  atomic_write(path, text);
-}
 
 }  // namespace elas

@@ -6,15 +6,11 @@
 #include <string>
 #include <vector>
 
+#include "elas/files.hpp"
 #include "elas/image.hpp"
 
 namespace elas {
 
-// Errors about a file: the message names the file and the reason.
-class FileError : public std::runtime_error {
- public:
-  using std::runtime_error::runtime_error;
-};
 
 // Any OpenCV-readable image, colour converted to grey.
 ImageU8 read_gray(const std::string& path);
@@ -44,9 +40,5 @@ SparseMap read_sparse_png(const std::string& path, int expect_w, int expect_h);
 // Colour-mapped disparity (invalid black), scaled to max_disp.
 void write_color(const std::string& path, const std::vector<std::uint16_t>& disp, int w, int h, int max_disp);
 
-// Creates the directory (and parents); throws FileError naming it.
-void make_dirs(const std::string& dir);
-// Writes text atomically (temporary file + rename).
-void write_text(const std::string& path, const std::string& text);
 
 }  // namespace elas

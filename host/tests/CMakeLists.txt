@@ -28,8 +28,9 @@ endif()
 
 # Tests of the OpenCV edge (evaluation, image I/O).
 if(TARGET elas_cv)
-  add_executable(elas_cv_tests cv/test_evaluate.cpp)
-  target_link_libraries(elas_cv_tests PRIVATE elas_cv elas_catch_main)
+  add_executable(elas_cv_tests cv/test_evaluate.cpp cv/test_board_gray.cpp)
+  target_link_libraries(elas_cv_tests PRIVATE elas_cv elas_board_io elas_catch_main)
+  target_compile_definitions(elas_cv_tests PRIVATE ELAS_SHARED_DIR="${CMAKE_SOURCE_DIR}/../shared")
   target_compile_options(elas_cv_tests PRIVATE ${ELAS_WARNINGS})
   catch_discover_tests(elas_cv_tests)
 endif()
