@@ -17,9 +17,11 @@ namespace fs = std::filesystem;
 namespace {
 
 // cv::cvtColor(BGR2GRAY) on 8-bit samples: weights 0.299 / 0.587 / 0.114
-// in 14-bit fixed point, rounded (OpenCV's R2Y, G2Y, B2Y, yuv_shift 14).
+// in 15-bit fixed point summing to 1 << 15, rounded (OpenCV 4's RY15,
+// GY15, BY15 with gray_shift 15; the 14-bit yuv weights differ by one
+// grey level on some pixels).
 std::uint8_t gray_of(unsigned r, unsigned g, unsigned b) {
-  return static_cast<std::uint8_t>((r * 4899u + g * 9617u + b * 1868u + (1u << 13)) >> 14);
+  return static_cast<std::uint8_t>((r * 9798u + g * 19235u + b * 3735u + (1u << 14)) >> 15);
 }
 
 // 16-bit sample -> 8 bits as Mat::convertTo(CV_8U, 1 / 257.0): rounded to

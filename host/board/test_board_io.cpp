@@ -95,14 +95,21 @@ TEST_CASE("board io: colour PNG to grey with cvtColor's weights, alpha ignored",
       if (c < 3) rgb[3 * i + c] = v;
       rgba[4 * i + c] = c < 3 ? rgb[3 * i + c] : static_cast<std::uint8_t>(rng());
     }
+  // Pixels where OpenCV's 14-bit YUV weights would give one grey level more
+  // than cvtColor's 15-bit grey weights (R, G, B).
+  const std::uint8_t differ[2][3] = {{0, 5, 119}, {0, 50, 168}};
+  for (int i = 0; i < 2; ++i)
+    for (int c = 0; c < 3; ++c) rgb[3 * i + c] = rgba[4 * i + c] = differ[i][c];
   write_rgb_png(d / "rgb.png", w, h, rgb, false);
   write_rgb_png(d / "rgba.png", w, h, rgba, true);
   const elas::ImageU8 g = elas::board::read_gray(d / "rgb.png");
   const elas::ImageU8 ga = elas::board::read_gray(d / "rgba.png");
   for (int i = 0; i < w * h; ++i) {
     const unsigned r = rgb[3 * i], gr = rgb[3 * i + 1], b = rgb[3 * i + 2];
-    CHECK(g.px[i] == ((r * 4899 + gr * 9617 + b * 1868 + 8192) >> 14));
+    CHECK(g.px[i] == ((r * 9798 + gr * 19235 + b * 3735 + 16384) >> 15));
   }
+  CHECK(g.px[0] == 16);
+  CHECK(g.px[1] == 48);
   CHECK(ga.px == g.px);
 }
 
