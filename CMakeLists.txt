@@ -35,7 +35,7 @@ endif()
 add_subdirectory(host/board)
 
 if(ELAS_BUILD_TOOLS)
-  find_package(OpenCV REQUIRED COMPONENTS core imgproc imgcodecs)
+  find_package(OpenCV REQUIRED COMPONENTS core imgproc imgcodecs calib3d)
   find_package(CLI11 REQUIRED)
   find_package(fmt REQUIRED)
   find_package(nlohmann_json 3 REQUIRED)
@@ -46,6 +46,9 @@ endif()
 if(ELAS_BUILD_TESTS)
   add_subdirectory(host/tests)
 endif()
+
+# Checks of the Vivado/PetaLinux scripts without the vendor tools.
+add_subdirectory(scripts/tests)
 
 if(ELAS_BUILD_VERIF)
   find_package(verilator 5.0 REQUIRED HINTS $ENV{VERILATOR_ROOT})

@@ -49,6 +49,7 @@ struct BoardOptions {
 #else
   std::string backend = "uio";
 #endif
+  int disparities = 128;
   elas::cli::PipelineOptionValues pipeline;
   int pairs = 1, host_threads = 2, limit = 0;
   bool no_pipeline = false, quiet = false, probe = false;
@@ -208,8 +209,8 @@ std::unique_ptr<drv::Platform> make_platform(const BoardOptions& o) {
 #endif
 }
 
-int run(const BoardOptions& o, elas::PipelineParams p) {
-  elas::cli::apply_pipeline_options(o.pipeline, p);
+int run(const BoardOptions& o, const elas::PipelineParams& base) {
+  const elas::PipelineParams p = elas::cli::params_for(o.pipeline, base, o.disparities);
   const Job job = plan(o);
   if (job.sequence) elas::make_dirs(o.out);
   else if (!fs::path(o.out).parent_path().empty()) elas::make_dirs(fs::path(o.out).parent_path().string());
@@ -383,7 +384,6 @@ int probe(const BoardOptions& o, elas::PipelineParams p) {
     for (const drv::CoreInfo* c : {&drv.support_info(), &drv.dense_info()})
       std::printf("  %-18s ID 0x%08X VERSION 0x%08X MAX_WIDTH %u MAX_HEIGHT %u NUM_DISP %u WINDOW %u\n",
                   c->device.c_str(), c->id, c->version, c->max_width, c->max_height, c->num_disp, c->window);
-    p.support.lr_en = false;  // only the buffers are checked here
     drv.configure(drv.adopt_hardware(p));
     const elas::PipelineParams& hw = drv.params();
     drv.reserve(hw.synth.max_width, hw.synth.max_height, 2);
@@ -429,6 +429,7 @@ int main(int argc, char** argv) {
   app.add_option("--limit", o.limit, "sequence: at most this many frames (0 = all)")->capture_default_str();
   app.add_flag("--quiet", o.quiet, "no progress line");
   app.add_option("--threads", p.threads, "ref: worker threads of the model (0 = all cores)")->capture_default_str();
+  elas::cli::add_disparities_option(app, o.disparities);
   elas::cli::add_pipeline_options(app, p, o.pipeline);
   try {
     app.parse(argc, argv);

@@ -72,7 +72,7 @@ PY
 same_pixels() { [[ "$(pixels "$1")" == "$(pixels "$2")" ]]; }
 
 # ---- one pair, reference backend
-if eb "$work/l.pgm" "$work/r.pgm" -o "$work/ref.png" --backend ref --disparities 128 --disp-num 32 --no-support-lr \
+if eb "$work/l.pgm" "$work/r.pgm" -o "$work/ref.png" --backend ref --disparities 128 --disp-num 32 \
      --report "$work/ref.json" > "$work/ref.log" 2>&1 && [[ -s $work/ref.png ]]; then
   python3 -c "import json,sys; j=json.load(open(sys.argv[1])); assert j['frames']==1 and j['per_frame'][0]['dense_valid']>1000" \
     "$work/ref.json" && ok || fail "ref report"
@@ -81,7 +81,7 @@ else
 fi
 
 # ---- a KITTI-layout sequence: progress line, CSV, report
-if eb "$work/seq" -o "$work/seq-out" --backend ref --disparities 128 --disp-num 32 --no-support-lr --report "$work/seq.json" \
+if eb "$work/seq" -o "$work/seq-out" --backend ref --disparities 128 --disp-num 32 --report "$work/seq.json" \
      > "$work/seq.log" 2> "$work/seq.err"; then
   [[ $(ls "$work/seq-out"/*.png | wc -l) -eq 3 ]] || fail "sequence: $(ls "$work/seq-out")"
   [[ $(wc -l < "$work/seq-out/times.csv") -eq 4 ]] && head -1 "$work/seq-out/times.csv" | grep -q '^frame,name,width' \
@@ -95,11 +95,24 @@ fi
 
 # ---- the same option names as elas-soc match
 help=$(eb --help)
-for opt in --disparities --disp-num --support-window --dense-window --grid --min-candidates --ratio --no-support-lr \
-           --plane-radius --pen --no-lr --grid-diffusion --report --backend --pairs --host-threads; do
-  grep -q -- "$opt" <<<"$help" || fail "--help lacks $opt"
+has_opt() { grep -qE -- "(^|[ ,])$1([ =:]|\$)" <<<"$help"; }
+for opt in --disparities --disp-num --support-window --dense-window --max-points --grid --grid-only --min-candidates \
+           --ratio --no-support-lr --support-lr-thresh --plane-radius --pen --no-lr --no-subpixel --median \
+           --grid-diffusion --report --backend --pairs --host-threads; do
+  has_opt "$opt" || fail "--help lacks $opt"
 done
 ok
+# Every option of elas-soc match but those of its OpenCV edge (resampling,
+# evaluation, host post-processing, colour map, prior and dump files) and
+# --model-zc706 (elas-board always reports the model).
+if [[ -n $soc ]]; then
+  edge_only=" --help --version --scale --no-column-fill --speckle --gap-fill --color --gt --gt-scale --prior --dump --model-zc706 "
+  missing=""
+  for opt in $("$soc" match --help | grep -oE -- '--[a-z0-9][a-z0-9-]*' | sort -u); do
+    [[ $edge_only == *" $opt "* ]] || has_opt "$opt" || missing+=" $opt"
+  done
+  [[ -z $missing ]] && ok || fail "elas-board lacks elas-soc match's$missing"
+fi
 
 # ---- bad input: exit 2, the file named, nothing written
 printf 'P5\n80 50\n255\nshort' > "$work/bad.pgm"
@@ -135,7 +148,7 @@ if grep -q 'sim = the simulated SoC' <<<"$help"; then
     && ok || fail "--probe on the simulated SoC: exit $rc, '$out'"
   for shape in "--no-pipeline" "--host-threads 2" "--pairs 2 --host-threads 2"; do
     # shellcheck disable=SC2086
-    if eb "$work/seq" -o "$work/sim-out" --backend sim --disparities 128 --disp-num 32 --no-support-lr --quiet $shape \
+    if eb "$work/seq" -o "$work/sim-out" --backend sim --disparities 128 --disp-num 32 --quiet $shape \
          --report "$work/sim.json" > "$work/sim.log" 2>&1; then
       for k in 000000 000001 000002; do
         same_pixels "$work/seq-out/$k.png" "$work/sim-out/$k.png" || fail "sim ($shape) frame $k differs from ref"
@@ -152,10 +165,10 @@ PY
     fi
   done
   if [[ -n $soc ]]; then
-    "$soc" match "$work/l.pgm" "$work/r.pgm" -o "$work/soc.png" --disparities 128 --disp-num 32 --no-support-lr > /dev/null 2>&1 \
+    "$soc" match "$work/l.pgm" "$work/r.pgm" -o "$work/soc.png" --disparities 128 --disp-num 32 > /dev/null 2>&1 \
       || fail "elas-soc match failed"
     same_pixels "$work/soc.png" "$work/ref.png" && ok || fail "elas-board ref differs from elas-soc match"
-    eb "$work/l.pgm" "$work/r.pgm" -o "$work/simone.png" --backend sim --disparities 128 --disp-num 32 --no-support-lr > /dev/null 2>&1
+    eb "$work/l.pgm" "$work/r.pgm" -o "$work/simone.png" --backend sim --disparities 128 --disp-num 32 > /dev/null 2>&1
     same_pixels "$work/soc.png" "$work/simone.png" && ok || fail "elas-board sim differs from elas-soc match"
   fi
 fi

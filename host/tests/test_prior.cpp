@@ -3,7 +3,10 @@
 // pixel by pixel against the spec's formulas.
 #include <catch2/catch.hpp>
 
+#include <algorithm>
+#include <algorithm>
 #include <random>
+#include <stdexcept>
 
 #include "elas/delaunay.hpp"
 #include "elas/frame.hpp"
@@ -46,6 +49,102 @@ TEST_CASE("subsample keeps every K-th record from the first", "[prior]") {
   CHECK(subsample(pts, 10).size() == 1);
   CHECK(subsample(pts, 11).size() == 1);
   CHECK(subsample({}, 8).empty());
+}
+
+namespace {
+// SPEC-literal reading of the bounded H2 rule (docs/spec-decisions.md).
+std::vector<SupportPoint> cells_reference(const std::vector<SupportPoint>& pts, int cell, int w, int h) {
+  const int cols = (w + cell - 1) / cell, rows = (h + cell - 1) / cell;
+  std::vector<std::vector<int>> members(static_cast<std::size_t>(cols) * rows);
+  for (int i = 0; i < static_cast<int>(pts.size()); ++i) members[(pts[i].y / cell) * cols + pts[i].x / cell].push_back(i);
+  std::vector<int> keep;
+  for (const auto& m : members) {
+    if (m.empty()) continue;
+    int lo = m[0], hi = m[0];
+    for (int i : m) {
+      if (pts[i].d < pts[lo].d) lo = i;
+      if (pts[i].d > pts[hi].d) hi = i;
+    }
+    if (pts[hi].d - pts[lo].d <= kSupportCellRange) {
+      keep.push_back(m[0]);
+    } else {
+      keep.push_back(lo);
+      keep.push_back(hi);
+    }
+  }
+  std::sort(keep.begin(), keep.end());
+  std::vector<SupportPoint> out;
+  for (int i : keep) out.push_back(pts[i]);
+  return out;
+}
+
+std::vector<SupportPoint> random_raster_points(std::mt19937& rng, int w, int h, double density) {
+  std::bernoulli_distribution keep(density);
+  std::uniform_int_distribution<int> d(0, 60);
+  std::vector<SupportPoint> pts;
+  int base = d(rng);
+  for (int y = 0; y < h; ++y)
+    for (int x = 0; x < w; ++x)
+      if (keep(rng)) pts.push_back({x, y, rng() % 4 == 0 ? d(rng) : base + static_cast<int>(rng() % 3)});
+  return pts;
+}
+}  // namespace
+
+TEST_CASE("subsample_cells: first point of a flat block, both extremes of a block with an edge", "[prior]") {
+  // 10 x 4 frame, blocks of 4: x 0..3, 4..7, 8..9, one row of blocks.
+  // Block 0: d 10, 12, 11, 8 spans 4: its first lowest (3,2,8) and first
+  // highest (2,0,12). Block 1: d 20, 30, 20, 30, 19: (6,3,19) and the first
+  // 30, (6,0,30). Block 2: one point, kept.
+  const std::vector<SupportPoint> pts{{1, 0, 10}, {2, 0, 12}, {5, 0, 20}, {6, 0, 30}, {0, 1, 11},
+                                      {4, 1, 20}, {7, 1, 30}, {9, 1, 5},  {3, 2, 8},  {6, 3, 19}};
+  const auto s = subsample_cells(pts, 4, 10, 4);
+  CHECK(s == std::vector<SupportPoint>{{2, 0, 12}, {6, 0, 30}, {9, 1, 5}, {3, 2, 8}, {6, 3, 19}});
+  CHECK(subsample_cells(pts, 4, 10, 4) == cells_reference(pts, 4, 10, 4));
+  CHECK(subsample_cells({}, 4, 10, 4).empty());
+  CHECK(subsample_cells(pts, 1, 10, 4) == pts);  // 1 x 1 blocks keep everything
+  // A flat block (span <= kSupportCellRange) keeps its first point only.
+  CHECK(subsample_cells({{1, 1, 7}, {2, 1, 9}, {0, 2, 8}}, 4, 10, 4) == std::vector<SupportPoint>{{1, 1, 7}});
+}
+
+TEST_CASE("subsample_cells equals the literal rule on random raster sets", "[prior]") {
+  std::mt19937 rng(77);
+  for (int iter = 0; iter < 30; ++iter) {
+    const int w = std::uniform_int_distribution<int>(1, 200)(rng), h = std::uniform_int_distribution<int>(1, 120)(rng);
+    const int cell = std::uniform_int_distribution<int>(1, 20)(rng);
+    const auto pts = random_raster_points(rng, w, h, std::uniform_real_distribution<double>(0.01, 0.9)(rng));
+    CHECK(subsample_cells(pts, cell, w, h) == cells_reference(pts, cell, w, h));
+  }
+}
+
+TEST_CASE("H2 bound: at most N points, the smallest block size that keeps to it", "[prior]") {
+  std::mt19937 rng(5);
+  for (int iter = 0; iter < 20; ++iter) {
+    const int w = std::uniform_int_distribution<int>(20, 400)(rng), h = std::uniform_int_distribution<int>(20, 200)(rng);
+    const auto pts = random_raster_points(rng, w, h, 0.3);
+    HostParams hp;
+    hp.support_max_points = std::uniform_int_distribution<int>(2, 3000)(rng);
+    const auto used = subsample(pts, hp, w, h);
+    CHECK(used.size() <= static_cast<std::size_t>(hp.support_max_points));
+    int cell = support_cell_size(hp.support_max_points, w, h);
+    CHECK(static_cast<long long>((w + cell - 1) / cell) * ((h + cell - 1) / cell) <= hp.support_max_points);
+    if (cell > 1)
+      CHECK(static_cast<long long>((w + cell - 2) / (cell - 1)) * ((h + cell - 2) / (cell - 1)) > hp.support_max_points);
+    while (subsample_cells(pts, cell, w, h).size() > static_cast<std::size_t>(hp.support_max_points)) ++cell;
+    CHECK(used == subsample_cells(pts, cell, w, h));
+  }
+  HostParams spec;  // support_max_points = 0: SPEC §8's every K-th record
+  const std::vector<SupportPoint> row{{0, 0, 1}, {1, 0, 1}, {2, 0, 1}, {3, 0, 1}, {4, 0, 1}, {5, 0, 1}, {6, 0, 1}, {7, 0, 1}, {8, 0, 1}};
+  CHECK(subsample(row, spec, 9, 1) == subsample(row, 8));
+}
+
+TEST_CASE("subsample_cells rejects bad input", "[prior]") {
+  CHECK_THROWS_AS(subsample_cells({{0, 0, 1}}, 0, 10, 10), std::invalid_argument);
+  CHECK_THROWS_AS(subsample_cells({{10, 0, 1}}, 4, 10, 10), std::invalid_argument);
+  CHECK_THROWS_AS(subsample_cells({{0, 5, 1}, {3, 4, 1}}, 4, 10, 10), std::invalid_argument);
+  CHECK_THROWS_AS(subsample_cells({{5, 5, 1}, {3, 5, 1}}, 4, 10, 10), std::invalid_argument);
+  HostParams hp;
+  hp.support_max_points = 1;
+  CHECK_THROWS_AS(validate(hp), ParamError);
 }
 
 TEST_CASE("corners: order, nearest point's disparity, ties to the first in order", "[prior]") {
@@ -306,5 +405,69 @@ TEST_CASE("large triangles: the multiply-shift division at its bound and the gen
       }
     CHECK(mismatches == 0);
     CHECK(st.pixels == covered);
+  }
+}
+
+TEST_CASE("dense raster sets (the span kernel's case): prior = formula at every pixel", "[prior]") {
+  // Many small triangles with every vertex d in range (the multiply-shift
+  // path), lattices with horizontal edges among them, vertices beyond the
+  // right and bottom borders (clipping).
+  for (unsigned seed = 0; seed < 12; ++seed) {
+    std::mt19937 rng(100 + seed);
+    const int w = 60 + static_cast<int>(rng() % 200), h = 30 + static_cast<int>(rng() % 90);
+    const int disp = 16 + static_cast<int>(rng() % 241), step = 1 + static_cast<int>(seed % 4);
+    std::vector<SupportPoint> pts;
+    for (int y = -2; y < h + 2; y += step)
+      for (int x = -2; x < w + 2; x += step)
+        if (x >= 0 && y >= 0 && rng() % 3 == 0) pts.push_back({x, y, static_cast<int>(rng() % disp)});
+    const auto tris = delaunay_triangulate(pts);
+    const HostParams hp;
+    FrameBuffer fb = blank_frame(w, h, 0x0000BEEFu);
+    const PriorStats st = rasterize_prior(fb, pts, tris, disp, hp);
+    std::vector<int> want(static_cast<std::size_t>(w) * h, kNone);
+    long long covered = 0;
+    for (const auto& t : tris) {
+      const SupportPoint &a = pts[t[0]], &b = pts[t[1]], &c = pts[t[2]];
+      const Plane pl = fit_plane(a, b, c);
+      if (!plane_slope_ok(pl, hp)) continue;
+      for (int y = std::max(0, std::min({a.y, b.y, c.y})); y <= std::min(h - 1, std::max({a.y, b.y, c.y})); ++y)
+        for (int x = std::max(0, std::min({a.x, b.x, c.x})); x <= std::min(w - 1, std::max({a.x, b.x, c.x})); ++x)
+          if (triangle_covers(a, b, c, x, y)) {
+            REQUIRE(want[static_cast<std::size_t>(y) * w + x] == kNone);
+            want[static_cast<std::size_t>(y) * w + x] = plane_prior(pl, x, y, disp);
+            ++covered;
+          }
+    }
+    for (int y = 0; y < h; ++y)
+      for (int x = 0; x < w; ++x) {
+        REQUIRE(fb.prior(x, y) == want[static_cast<std::size_t>(y) * w + x]);
+        REQUIRE((fb.words[fb.idx(x, y)] & 0xFFFFu) == 0xBEEFu);
+      }
+    CHECK(st.pixels == covered);
+  }
+}
+
+TEST_CASE("rasterize_prior in bands of rows on 2..5 threads equals one thread", "[prior]") {
+  std::mt19937 rng(31);
+  for (int iter = 0; iter < 8; ++iter) {
+    const int w = 50 + static_cast<int>(rng() % 300), h = 20 + static_cast<int>(rng() % 200);
+    std::vector<SupportPoint> pts;
+    const int n = 3 + static_cast<int>(rng() % 2000);
+    for (int i = 0; i < n; ++i)  // some beyond the frame (clipping), some d out of range (clamped path)
+      pts.push_back({static_cast<int>(rng() % (w + 10)), static_cast<int>(rng() % (h + 10)), static_cast<int>(rng() % 80)});
+    const auto tris = delaunay_triangulate(pts);
+    const HostParams hp;
+    FrameBuffer one = blank_frame(w, h);
+    for (auto& word : one.words) word = rng();
+    const FrameBuffer start = one;
+    const PriorStats s1 = rasterize_prior(one, pts, tris, 64, hp, 1);
+    for (int threads = 2; threads <= 5; ++threads) {
+      FrameBuffer many = start;
+      const PriorStats sn = rasterize_prior(many, pts, tris, 64, hp, threads);
+      REQUIRE(many.words == one.words);
+      CHECK(sn.pixels == s1.pixels);
+      CHECK(sn.valid_planes == s1.valid_planes);
+      CHECK(sn.triangles == s1.triangles);
+    }
   }
 }

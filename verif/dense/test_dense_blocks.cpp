@@ -1,19 +1,22 @@
-// Unit tests of dense-specific blocks: the grid-mask ping-pong buffer
+// Unit tests of the dense-specific blocks: the grid-mask ping-pong buffer
 // (SPEC §7 schedule, back-pressure, bad grid frames) with D = 100 (two beats
-// per cell, 28 unused bits) and the left-right check array against a direct
-// evaluation of SPEC §9 over random cost vectors.
+// per cell, 28 unused bits), the sub-pixel offset against
+// elas::subpixel_offset, and the streaming 3x3 median against a sort.
 #include <catch2/catch.hpp>
 
 #include <algorithm>
-#include <climits>
+#include <array>
 #include <cstdint>
 #include <random>
 #include <vector>
 
 #include "Vdense_grid_buffer.h"
-#include "Vdense_lr_check.h"
+#include "Vdense_subpixel.h"
+#include "Vmedian3x3.h"
 #include "axis.hpp"
+#include "elas/dense.hpp"
 #include "sim.hpp"
+#include "wide.hpp"
 
 using namespace elas::verif;
 
@@ -148,74 +151,97 @@ TEST_CASE("dense_grid_buffer: short and long grid frames", "[dense][grid]") {
   CHECK(tb.long_pulses == 1);
 }
 
-TEST_CASE("dense_lr_check: shift array of D accumulators vs SPEC §9", "[dense][lr]") {
-  // Vdense_lr_check: NumDisp 16, CostWidth 9, MaxCost 279. A row of random
-  // costs with "none" lanes (where d > x - rd, and random non-candidates)
-  // fed as dense_cost makes them: any value in [480, 511]; dL of each pixel
-  // from the costs; the verdict must match the right-view argmin computed
-  // directly.
-  constexpr int kD = 16, kInf = 511;
-  Vdense_lr_check m;
-  Sim<Vdense_lr_check> sim(m);
-  std::mt19937_64 rng(9);
-  const int w = 300, rd = 2;
-  for (int trial = 0; trial < 6; ++trial) {
-    const int thresh = trial == 4 ? 200 : trial % 3;  // 200: above D, every dR passes
-    const bool lr_en = trial != 5;
-    m.lr_en_i = lr_en;
-    m.lr_thresh_i = static_cast<std::uint8_t>(thresh);
-    std::vector<std::vector<int>> cost(w, std::vector<int>(kD, kInf));
-    std::vector<int> dl(w, -1);
-    const int range = trial == 3 ? 3 : trial == 1 ? 280 : 40;   // 3: many ties; 280: up to MaxCost
-    for (int x = rd; x < w - rd; ++x) {
-      int best = INT_MAX;
-      for (int d = 0; d <= std::min(kD - 1, x - rd); ++d) {
-        if (rng() % 4 == 0) continue;  // not a candidate
-        cost[x][d] = static_cast<int>(rng() % range);
-        if (cost[x][d] < best) {
-          best = cost[x][d];
-          dl[x] = d;
+TEST_CASE("dense_subpixel: neighbour costs of the argmin and the parabola offset", "[dense][subpixel]") {
+  // Vdense_subpixel: NumDisp 32 (two blocks of 16), CostWidth 9, MaxCost 279,
+  // CostDelay 5, UserWidth 2. Costs of pixel k at step k, its argmin at step
+  // k + 5, the word 16 d + f ten steps later.
+  constexpr int kD = 32, kDelay = 5, kLatency = 10, kMaxCost = 279;
+  Vdense_subpixel m;
+  Sim<Vdense_subpixel> sim(m);
+  std::mt19937_64 rng(21);
+  const int n = 3000;
+  for (int enable = 0; enable < 2; ++enable) {
+    m.enable_i = enable;
+    std::vector<std::vector<int>> cost(n, std::vector<int>(kD));
+    std::vector<int> dmin(n, 0), cmin(n, 511);
+    for (int k = 0; k < n; ++k) {
+      const int range = k % 3 == 0 ? 4 : k % 3 == 1 ? 40 : kMaxCost + 1;  // ties, typical, extremes
+      const int none_share = static_cast<int>(rng() % 3);                // 0: all candidates
+      for (int d = 0; d < kD; ++d) {
+        const bool none = none_share && rng() % (none_share == 1 ? 5 : 2) == 0;
+        cost[k][d] = none ? 480 + static_cast<int>(rng() % 32) : static_cast<int>(rng() % range);
+        if (cost[k][d] < cmin[k]) {
+          cmin[k] = cost[k][d];
+          dmin[k] = d;
         }
+      }
+      if (k % 97 == 5) {  // no candidate at all
+        for (int& c : cost[k]) c = 500;
+        cmin[k] = 500;
+        dmin[k] = 0;
       }
     }
-    // dR(xr): smallest d minimizing cost[xr + d][d].
-    std::vector<int> dr(w, -1), drc(w, INT_MAX);
-    for (int x = 0; x < w; ++x)
-      for (int d = 0; d < kD; ++d)
-        if (cost[x][d] != kInf && x - d >= 0 && cost[x][d] < drc[x - d]) {
-          drc[x - d] = cost[x][d];
-          dr[x - d] = d;
-        }
-    // Step k: costs of pixel k (k < w), left result of pixel k - D - 1;
-    // after it, the verdict on pixel k - D - 2.
-    std::vector<int> got;
-    for (int k = 0; k < w + kD + 3; ++k) {
-      for (int d = 0; d < kD; ++d) {
-        int c = k < w ? cost[k][d] : kInf;
-        if (c == kInf) c = 480 + static_cast<int>(rng() % 32);
-        const int bit = d * 9;
-        for (int b = 0; b < 9; ++b) {
-          const int pos = bit + b;
-          const std::uint32_t mask = 1u << (pos % 32);
-          if ((c >> b) & 1) m.cost_i[pos / 32] |= mask;
-          else m.cost_i[pos / 32] &= ~mask;
-        }
-      }
-      const int p = k - kD - 1;
-      m.dl_valid_i = p >= 0 && p < w && dl[p] >= 0;
-      m.dl_i = static_cast<std::uint8_t>(p >= 0 && p < w && dl[p] >= 0 ? dl[p] : 0);
-      m.user_i = 1;
+    int fractional = 0;
+    for (int k = 0; k < n + kDelay + kLatency; ++k) {
+      for (int d = 0; d < kD; ++d) set_bits(m.cost_i, d * 9, 9, k < n ? static_cast<std::uint64_t>(cost[k][d]) : 511);
+      const int a = k - kDelay;  // the pixel whose argmin is presented now
+      m.min_i = static_cast<std::uint16_t>(a >= 0 && a < n ? cmin[a] : 511);
+      m.idx_i = static_cast<std::uint8_t>(a >= 0 && a < n ? dmin[a] : 0);
+      m.user_i = static_cast<std::uint8_t>(a & 3);
       m.en_i = 1;
       sim.step();
-      if (p - 1 >= 0 && p - 1 < w) got.push_back(m.ok_o ? static_cast<int>(m.disp_o) : -1);
+      const int p = k - kDelay - (kLatency - 1);  // the pixel at the outputs now
+      if (p < 0 || p >= n) continue;
+      const int d = dmin[p];
+      auto nb = [&](int e) { return e < 0 || e >= kD || cost[p][e] > kMaxCost ? elas::kNoCost : cost[p][e]; };
+      const int f = enable && cmin[p] <= kMaxCost ? elas::subpixel_offset(nb(d - 1), cmin[p], nb(d + 1)) : 0;
+      INFO("enable " << enable << " pixel " << p << " d " << d);
+      REQUIRE(static_cast<int>(m.value_o) == 16 * d + f);
+      REQUIRE(static_cast<int>(m.idx_o) == d);
+      REQUIRE(static_cast<int>(m.min_o) == cmin[p]);
+      REQUIRE(static_cast<int>(m.user_o) == (p & 3));
+      fractional += f != 0;
     }
-    int passed = 0;
-    for (int x = 0; x < w; ++x) {
-      const bool ok = dl[x] >= 0 && (!lr_en || (dr[x - dl[x]] >= 0 && std::abs(dr[x - dl[x]] - dl[x]) <= thresh));
-      INFO("trial " << trial << " x " << x);
-      CHECK(got[x] == (ok ? dl[x] : -1));
-      passed += ok;
+    if (enable) CHECK(fractional > n / 4);
+    else CHECK(fractional == 0);
+  }
+}
+
+TEST_CASE("median3x3: streaming 3x3 median with missing columns at the row ends", "[dense][median]") {
+  // Vmedian3x3: DataWidth 8, Fill 0, UserWidth 16. Column x of row y holds
+  // rows y-2..y (Fill above and below the frame); the median of centre
+  // (x-1, y-1) leaves 10 steps after its newest column, with that column's user.
+  Vmedian3x3 m;
+  Sim<Vmedian3x3> sim(m);
+  std::mt19937_64 rng(31);
+  for (const auto& wh : {std::array<int, 3>{5, 5, 256}, {17, 9, 3}, {40, 12, 256}, {3, 4, 2}}) {
+    const int w = wh[0], h = wh[1], range = wh[2];
+    std::vector<int> img(static_cast<std::size_t>(w) * h);
+    for (int& v : img) v = static_cast<int>(rng() % static_cast<std::uint64_t>(range));
+    auto at = [&](int x, int y) { return x < 0 || y < 0 || x >= w || y >= h ? 0 : img[static_cast<std::size_t>(y) * w + x]; };
+    const int steps = w * (h + 1) + 1 + 10;  // through row h (Fill) and one more column, then the latency
+    int checked = 0;
+    for (int t = 0; t < steps; ++t) {
+      const int x = t % w, y = t / w;
+      m.col_i = static_cast<std::uint32_t>(at(x, y - 2) | at(x, y - 1) << 8 | at(x, y) << 16);
+      m.first_i = x == 0;
+      m.last_i = x == w - 1;
+      m.user_i = static_cast<std::uint16_t>(t);
+      m.en_i = 1;
+      sim.step();
+      const int src = t - 9;  // the input step whose window is at the output now
+      const int c = src - w - 1;
+      if (src < 0 || c < 0 || c >= w * h) continue;
+      const int cx = c % w, cy = c / w;
+      std::vector<int> v;
+      for (int j = -1; j <= 1; ++j)
+        for (int i = -1; i <= 1; ++i) v.push_back(at(cx + i, cy + j));
+      std::sort(v.begin(), v.end());
+      INFO(w << "x" << h << " centre " << cx << "," << cy);
+      REQUIRE(static_cast<int>(m.user_o) == src);
+      REQUIRE(static_cast<int>(m.med_o) == v[4]);
+      ++checked;
     }
-    CHECK(passed > 0);
+    CHECK(checked == w * h);
   }
 }

@@ -45,11 +45,7 @@ std::vector<StereoFrame> frames(int n, int w, int h) {
   return v;
 }
 
-PipelineParams hw_params(const ElasDriver& d) {
-  PipelineParams p;
-  p.support.lr_en = false;  // elas_support has no support LR check yet (SPEC v2.1 §4)
-  return d.adopt_hardware(p);
-}
+PipelineParams hw_params(const ElasDriver& d) { return d.adopt_hardware(PipelineParams{}); }
 
 elas::PipelineInputs host_inputs() {
   elas::PipelineInputs in;

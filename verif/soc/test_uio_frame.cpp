@@ -61,9 +61,7 @@ TEST_CASE("fake UIO: frames through the real UioPlatform mappings, bit-exact wit
   ElasDriver drv(b.plat, patient());
   drv.open();
   CHECK(drv.support_info().id == elas::regmap::ID_SUPPORT);
-  PipelineParams p;
-  p.support.lr_en = false;  // elas_support has no support LR check yet (SPEC v2.1 §4)
-  p = drv.adopt_hardware(p);
+  PipelineParams p = drv.adopt_hardware(PipelineParams{});
   p.support.disp_num = p.dense.disp_num = 48;
   drv.configure(p);
   int k = 0;
@@ -99,9 +97,7 @@ TEST_CASE("fake UIO: the pipelined driver over UioPlatform, in order and bit-exa
   FakeBoard b;
   ElasDriver drv(b.plat, patient());
   drv.open();
-  PipelineParams p;
-  p.support.lr_en = false;
-  p = drv.adopt_hardware(p);
+  PipelineParams p = drv.adopt_hardware(PipelineParams{});
   p.support.disp_num = p.dense.disp_num = 32;
   drv.configure(p);
   std::vector<elas::SynthScene> scenes;

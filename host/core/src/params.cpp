@@ -64,10 +64,14 @@ void validate(const DenseParams& p, const SynthParams& s) {
   for (int i = 0; i < 8; ++i) require_range(("PEN[" + std::to_string(i) + "]").c_str(), p.pen[i], 0, 255);
   require_range("PEN_OUT", p.pen_out, 0, 255);
   require_range("LR_THRESH", p.lr_thresh, 0, 255);
+  if (p.median != 0 && p.median != 3)
+    throw ParamError("MEDIAN = " + std::to_string(p.median) + " must be 0 (off) or 3 (3x3)");
 }
 
 void validate(const HostParams& p) {
   require_range("subsample", p.subsample, 1, 1 << 20);
+  require_range("support_max_points (H2 bound)", p.support_max_points, 0, 1 << 24);
+  if (p.support_max_points == 1) throw ParamError("support_max_points (H2 bound) = 1 must be 0 (off) or at least 2");
   if (p.slope_min_den <= 0 || p.slope_max_den <= 0) throw ParamError("slope thresholds need positive denominators");
 }
 

@@ -88,12 +88,12 @@ void run_host_stages(PipelineResult& r, const PipelineInputs& in, const Pipeline
     set_prior(r.frame, *in.prior_override);
     clock.lap("H4 prior (from file)");
   } else if (!p.grid_only && in.triangulate) {
-    r.used = subsample(r.kept, p.host.subsample);
+    r.used = subsample(r.kept, p.host, r.width, r.height);
     if (p.host.corners) add_corners(r.used, r.width, r.height);
     clock.lap("H2 subsample");
     r.triangles = in.triangulate(r.used);
     clock.lap("H3 delaunay");
-    r.prior_stats = rasterize_prior(r.frame, r.used, r.triangles, p.dense.disp_num, p.host);
+    r.prior_stats = rasterize_prior(r.frame, r.used, r.triangles, p.dense.disp_num, p.host, resolve_threads(p.threads));
     clock.lap("H4 planes + prior");
   } else {
     r.frame.clear_prior();

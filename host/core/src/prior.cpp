@@ -1,8 +1,13 @@
 #include "elas/prior.hpp"
 
 #include <algorithm>
+#include <atomic>
 #include <cstdint>
 #include <limits>
+#include <stdexcept>
+#include <string>
+
+#include "elas/parallel.hpp"
 
 namespace elas {
 
@@ -11,6 +16,113 @@ std::vector<SupportPoint> subsample(const std::vector<SupportPoint>& pts, int k)
   out.reserve(pts.size() / static_cast<std::size_t>(k) + 1);
   for (std::size_t i = 0; i < pts.size(); i += static_cast<std::size_t>(k)) out.push_back(pts[i]);
   return out;
+}
+
+namespace {
+// floor(v / cell) for every v in 0..n-1: a table read instead of a division
+// per point.
+void quotient_table(std::vector<int>& t, int n, int cell) {
+  t.resize(static_cast<std::size_t>(std::max(n, 0)));
+  for (int v = 0, q = 0, r = 0; v < n; ++v) {
+    t[v] = q;
+    if (++r == cell) r = 0, ++q;
+  }
+}
+}  // namespace
+
+namespace {
+[[noreturn]] void bad_point(const SupportPoint& p, int width, int height) {
+  throw std::invalid_argument("subsample_cells: point (" + std::to_string(p.x) + ", " + std::to_string(p.y) +
+                              ") outside the " + std::to_string(width) + "x" + std::to_string(height) +
+                              " frame or out of raster order");
+}
+}  // namespace
+
+std::vector<SupportPoint> subsample_cells(const std::vector<SupportPoint>& pts, int cell, int width, int height) {
+  if (cell < 1) throw std::invalid_argument("subsample_cells: cell = " + std::to_string(cell) + " must be >= 1");
+  std::vector<SupportPoint> out;
+  if (pts.empty()) return out;
+  // Kept per thread: no allocation per frame.
+  static thread_local std::vector<int> col_cell, row_cell;
+  static thread_local std::vector<std::uint64_t> chosen;  // bitmap over a band's points
+  struct Block {
+    int first, lo, hi, lo_d, hi_d;  // indices into pts, and the extreme disparities
+  };
+  static thread_local std::vector<Block> block;
+  quotient_table(col_cell, width, cell);
+  quotient_table(row_cell, height, cell);
+  const int cols = ceil_div(width, cell);
+  block.resize(static_cast<std::size_t>(cols));
+  out.reserve(std::min(pts.size(), 2 * static_cast<std::size_t>(cols) * ceil_div(height, cell)));
+  const int n = static_cast<int>(pts.size());
+  const SupportPoint* q = pts.data();
+  // Emits the chosen points of the band [begin, end): marked in a bitmap
+  // and read back in index order, so the output stays in raster order
+  // without a sort.
+  const auto flush = [&](int begin, int end) {
+    chosen.assign(static_cast<std::size_t>(end - begin + 63) / 64, 0);
+    const auto mark = [&](int i) { chosen[(i - begin) >> 6] |= std::uint64_t{1} << ((i - begin) & 63); };
+    for (Block& b : block) {
+      if (b.first < 0) continue;
+      if (b.hi_d - b.lo_d <= kSupportCellRange) {
+        mark(b.first);
+      } else {
+        mark(b.lo);
+        mark(b.hi);
+      }
+      b.first = -1;
+    }
+    for (std::size_t w = 0; w < chosen.size(); ++w)
+      for (std::uint64_t m = chosen[w]; m; m &= m - 1) out.push_back(q[begin + 64 * static_cast<int>(w) + __builtin_ctzll(m)]);
+  };
+  for (Block& b : block) b.first = -1;
+  int band_begin = 0, band = -1, prev_y = -1;
+  for (int i = 0; i < n;) {
+    // One image row: [i, row_end).
+    const int y = q[i].y;
+    if (y <= prev_y || y >= height) bad_point(q[i], width, height);
+    prev_y = y;
+    if (row_cell[y] != band) {
+      if (band >= 0) flush(band_begin, i);
+      band = row_cell[y];
+      band_begin = i;
+    }
+    int prev_x = -1;
+    for (; i < n && q[i].y == y; ++i) {
+      const SupportPoint& p = q[i];
+      if (p.x <= prev_x || p.x >= width) bad_point(p, width, height);
+      prev_x = p.x;
+      Block& b = block[col_cell[p.x]];
+      if (b.first < 0) {
+        b = {i, i, i, p.d, p.d};
+      } else if (p.d < b.lo_d) {
+        b.lo = i;
+        b.lo_d = p.d;
+      } else if (p.d > b.hi_d) {
+        b.hi = i;
+        b.hi_d = p.d;
+      }
+    }
+  }
+  flush(band_begin, n);
+  return out;
+}
+
+int support_cell_size(int max_points, int width, int height) {
+  if (max_points < 1) throw std::invalid_argument("support_cell_size: max_points = " + std::to_string(max_points) + " must be >= 1");
+  int s = 1;
+  while (static_cast<long long>(ceil_div(width, s)) * ceil_div(height, s) > max_points) ++s;
+  return s;
+}
+
+std::vector<SupportPoint> subsample(const std::vector<SupportPoint>& pts, const HostParams& h, int width,
+                                    int height) {
+  if (h.support_max_points <= 0) return subsample(pts, h.subsample);
+  // Usually one pass; a frame with many split blocks takes the next size.
+  for (int cell = support_cell_size(h.support_max_points, width, height);; ++cell) {
+    std::vector<SupportPoint> out = subsample_cells(pts, cell, width, height);
+    if (out.size() <= static_cast<std::size_t>(h.support_max_points)) return out;
+  }
 }
 
 void add_corners(std::vector<SupportPoint>& pts, int width, int height) {
@@ -254,14 +366,115 @@ long long raster_spans(FrameBuffer& fb, const RasterTriangle& t, std::int64_t dm
   return count;
 }
 
-// Bounding boxes up to this many pixels are scanned whole (raster_box).
-constexpr long long kBoxScanMaxPixels = 96;
+// The same spans as raster_spans for a triangle with t.recip and vertex
+// coordinates in 0..2^14 - 1, with less work per row: every quantity of an
+// edge fits in 32 bits (|ex (y - ay)|, |ey x| < 2^28), a horizontal edge becomes a row limit once instead of
+// a test per row, and the left and right edges are separate fixed-size
+// lists (NL + NR = 3, or 2 with a horizontal edge) so the row loop has no
+// branch on an edge's kind.
+struct Bound32 {
+  std::int32_t q, r, den, sq, sr;
+  void next_row() {
+    q += sq;
+    r += sr;
+    const bool carry = r >= den;
+    q += carry;
+    r -= carry ? den : 0;
+  }
+};
+
+inline std::int32_t floor_div32(std::int32_t a, std::int32_t b) {  // b > 0
+  const std::int32_t q = a / b;
+  return q - ((a % b != 0) & (a < 0));
+}
+
+template <int NL, int NR>
+long long raster_rows(FrameBuffer& fb, const RasterTriangle& t, const Bound32* left, const Bound32* right, int y0,
+                      int y1) {
+  Bound32 l[NL > 0 ? NL : 1], r[NR > 0 ? NR : 1];
+  for (int k = 0; k < NL; ++k) l[k] = left[k];
+  for (int k = 0; k < NR; ++k) r[k] = right[k];
+  for (int y = t.ymin; y < y0; ++y) {  // rows above a horizontal edge's limit
+    for (int k = 0; k < NL; ++k) l[k].next_row();
+    for (int k = 0; k < NR; ++k) r[k].next_row();
+  }
+  const Plane& pl = t.pl;
+  const std::uint64_t a2 = static_cast<std::uint64_t>(2 * pl.a), inv = t.inv;
+  std::uint64_t n_row = static_cast<std::uint64_t>(2 * (pl.b * y0 + pl.c) + pl.den);  // N at x = 0, wrapping
+  const std::uint64_t b2 = static_cast<std::uint64_t>(2 * pl.b);
+  long long count = 0;
+  for (int y = y0; y <= y1; ++y) {
+    std::int32_t lo = t.xmin, hi = t.xmax;
+    for (int k = 0; k < NL; ++k) lo = std::max(lo, l[k].q + (l[k].r != 0));
+    for (int k = 0; k < NR; ++k) hi = std::min(hi, r[k].q);
+    if (lo <= hi) {
+      std::uint32_t* p = &fb.words[fb.idx(lo, y)];
+      std::uint64_t n = n_row + a2 * static_cast<std::uint64_t>(lo);
+      for (std::int32_t x = lo; x <= hi; ++x, ++p, n += a2)
+        *p = (*p & 0x0000FFFFu) | (static_cast<std::uint32_t>((n * inv) >> kRecipShift) << 16) | (1u << 24);
+      count += hi - lo + 1;
+    }
+    for (int k = 0; k < NL; ++k) l[k].next_row();
+    for (int k = 0; k < NR; ++k) r[k].next_row();
+    n_row += b2;
+  }
+  return count;
+}
+
+long long raster_spans_recip(FrameBuffer& fb, const RasterTriangle& t) {
+  Bound32 left[3], right[3];
+  int nl = 0, nr = 0, y0 = t.ymin, y1 = t.ymax;
+  for (int k = 0; k < 3; ++k) {
+    const SupportPoint &a = t.v[k], &b = t.v[k == 2 ? 0 : k + 1];
+    const std::int32_t ex = b.x - a.x, ey = b.y - a.y, need = top_left(a, b) ? 0 : 1;
+    // E(x, y) = ex (y - ay) - ey (x - ax) >= need.
+    if (ey == 0) {
+      // Rows with ex (y - ay) >= need: ex > 0 (top edge) keeps y >= ay + (need > 0),
+      // ex < 0 (bottom edge) keeps y <= ay - (need > 0).
+      if (ex > 0) y0 = std::max(y0, a.y + need);
+      else y1 = std::min(y1, a.y - need);
+      continue;
+    }
+    const std::int32_t c = ex * (t.ymin - a.y) + ey * a.x;  // E = c - ey x at row ymin
+    Bound32 e;
+    if (ey < 0) {  // left edge: x >= ceil((need - c) / -ey)
+      e.den = -ey;
+      const std::int32_t num = need - c, step = -ex;
+      e.q = floor_div32(num, e.den);
+      e.r = num - e.q * e.den;
+      e.sq = floor_div32(step, e.den);
+      e.sr = step - e.sq * e.den;
+      left[nl++] = e;
+    } else {  // right edge: x <= floor((c - need) / ey)
+      e.den = ey;
+      const std::int32_t num = c - need, step = ex;
+      e.q = floor_div32(num, e.den);
+      e.r = num - e.q * e.den;
+      e.sq = floor_div32(step, e.den);
+      e.sr = step - e.sq * e.den;
+      right[nr++] = e;
+    }
+  }
+  if (y0 > y1) return 0;
+  if (nl == 2 && nr == 1) return raster_rows<2, 1>(fb, t, left, right, y0, y1);
+  if (nl == 1 && nr == 2) return raster_rows<1, 2>(fb, t, left, right, y0, y1);
+  if (nl == 1 && nr == 1) return raster_rows<1, 1>(fb, t, left, right, y0, y1);
+  throw std::logic_error("raster_spans_recip: a triangle with " + std::to_string(nl) + " left and " +
+                         std::to_string(nr) + " right edges");
+}
+
 
 }  // namespace
 
+// Bounding boxes up to this many pixels are scanned whole (raster_box),
+// larger ones by spans. Callgrind, the synthetic 1242x375 frame, H4
+// instructions at 0 / 32 / 48 / 96: every 8th record (43k points, slivers
+// one row high) 85.7 / 76.1 / 75.6 / 75.7 M; the H2 bound at 8000 (7k
+// points) 20.4 / 21.4 / 21.5 / 26.0 M.
+constexpr long long kBoxScanMaxPixels = 48;
+
 PriorStats rasterize_prior(FrameBuffer& fb, const std::vector<SupportPoint>& pts, const std::vector<Triangle>& tris,
-                           int disp_num, const HostParams& h) {
-  fb.clear_prior();
+                           int disp_num, const HostParams& h, int threads) {
   PriorStats st;
   st.triangles = static_cast<int>(tris.size());
   const std::int64_t dmax = disp_num - 1;
@@ -277,32 +490,62 @@ PriorStats rasterize_prior(FrameBuffer& fb, const std::vector<SupportPoint>& pts
   for (const Triangle& t : tris) ++start[top_row(t) + 1];
   for (std::size_t y = 1; y < start.size(); ++y) start[y] += start[y - 1];
   for (std::size_t i = 0; i < tris.size(); ++i) order[start[top_row(tris[i])]++] = static_cast<int>(i);
-  for (const int ti : order) {
-    RasterTriangle rt;
-    const Triangle& t = tris[ti];
-    rt.v[0] = pts[t[0]];
-    rt.v[1] = pts[t[1]];
-    rt.v[2] = pts[t[2]];
-    const std::int64_t o = edge_fn(rt.v[0], rt.v[1], rt.v[2].x, rt.v[2].y);
-    if (o == 0) continue;
-    if (o < 0) std::swap(rt.v[1], rt.v[2]);
-    const SupportPoint &v0 = rt.v[0], &v1 = rt.v[1], &v2 = rt.v[2];
-    rt.pl = fit_plane(v0, v1, v2);
-    if (!plane_slope_ok(rt.pl, h)) continue;
-    ++st.valid_planes;
-    rt.ymin = std::max(0, std::min({v0.y, v1.y, v2.y}));
-    rt.ymax = std::min(fb.height - 1, std::max({v0.y, v1.y, v2.y}));
-    rt.xmin = std::max(0, std::min({v0.x, v1.x, v2.x}));
-    rt.xmax = std::min(fb.width - 1, std::max({v0.x, v1.x, v2.x}));
-    if (rt.ymin > rt.ymax || rt.xmin > rt.xmax) continue;
-    // Inside the closed triangle the plane lies between the vertices' d, so
-    // with every vertex d in 0..dmax, mu needs no clamp and N < 256 * 2 Den.
-    const std::int64_t d2 = 2 * rt.pl.den;
-    rt.recip = std::min({v0.d, v1.d, v2.d}) >= 0 && std::max({v0.d, v1.d, v2.d}) <= dmax && dmax <= 255 &&
-               d2 <= kRecipMaxDen2;
-    rt.inv = rt.recip ? (std::uint64_t{1} << kRecipShift) / static_cast<std::uint64_t>(d2) + 1 : 0;
-    const long long box = static_cast<long long>(rt.xmax - rt.xmin + 1) * (rt.ymax - rt.ymin + 1);
-    st.pixels += rt.recip && box <= kBoxScanMaxPixels ? raster_box(fb, rt) : raster_spans(fb, rt, dmax);
+  // Bands of rows [y0, y1) on separate threads: each clears its rows and
+  // rasterizes every triangle that reaches them, clipped to them; a
+  // triangle's plane is counted by the band of its (clamped) top row.
+  std::vector<PriorStats> band_stats(static_cast<std::size_t>(std::max(1, threads)));
+  const std::vector<int>& sorted = order;  // a lambda naming `order` would see its own thread's
+  const auto band = [&](int y0, int y1, PriorStats& bs) {
+    std::uint32_t* rows = fb.words.data() + fb.idx(0, y0);
+    const std::size_t words = static_cast<std::size_t>(y1 - y0) * static_cast<std::size_t>(fb.width);
+    for (std::size_t i = 0; i < words; ++i) rows[i] &= 0x0000FFFFu;
+    const int last_row = std::max(fb.height - 1, 0);
+    const bool banded = y0 > 0 || y1 < fb.height;
+    for (const int ti : sorted) {
+      const Triangle& t = tris[ti];
+      const SupportPoint &p0 = pts[t[0]], &p1 = pts[t[1]], &p2 = pts[t[2]];
+      const int top = std::min({p0.y, p1.y, p2.y}), bottom = std::max({p0.y, p1.y, p2.y});
+      const int owner_row = std::clamp(top, 0, last_row);
+      const bool counts = !banded || (owner_row >= y0 && owner_row < y1);
+      if (!counts && (bottom < y0 || top >= y1)) continue;
+      RasterTriangle rt;
+      rt.v[0] = p0;
+      rt.v[1] = p1;
+      rt.v[2] = p2;
+      const std::int64_t o = edge_fn(rt.v[0], rt.v[1], rt.v[2].x, rt.v[2].y);
+      if (o == 0) continue;
+      if (o < 0) std::swap(rt.v[1], rt.v[2]);
+      const SupportPoint &v0 = rt.v[0], &v1 = rt.v[1], &v2 = rt.v[2];
+      rt.pl = fit_plane(v0, v1, v2);
+      if (!plane_slope_ok(rt.pl, h)) continue;
+      bs.valid_planes += counts;
+      rt.ymin = std::max(y0, top);
+      rt.ymax = std::min(y1 - 1, bottom);
+      rt.xmin = std::max(0, std::min({v0.x, v1.x, v2.x}));
+      rt.xmax = std::min(fb.width - 1, std::max({v0.x, v1.x, v2.x}));
+      if (rt.ymin > rt.ymax || rt.xmin > rt.xmax) continue;
+      // Inside the closed triangle the plane lies between the vertices' d, so
+      // with every vertex d in 0..dmax, mu needs no clamp and N < 256 * 2 Den.
+      const std::int64_t d2 = 2 * rt.pl.den;
+      rt.recip = std::min({v0.d, v1.d, v2.d}) >= 0 && std::max({v0.d, v1.d, v2.d}) <= dmax && dmax <= 255 &&
+                 d2 <= kRecipMaxDen2;
+      rt.inv = rt.recip ? (std::uint64_t{1} << kRecipShift) / static_cast<std::uint64_t>(d2) + 1 : 0;
+      const bool fast = rt.recip && static_cast<unsigned>(v0.x | v0.y | v1.x | v1.y | v2.x | v2.y) < 16384u;
+      const long long box = static_cast<long long>(rt.xmax - rt.xmin + 1) * (rt.ymax - rt.ymin + 1);
+      bs.pixels += !fast                         ? raster_spans(fb, rt, dmax)
+                   : box <= kBoxScanMaxPixels ? raster_box(fb, rt)
+                                              : raster_spans_recip(fb, rt);
+    }
+  };
+  if (fb.height <= 0) {
+    band(0, 0, band_stats[0]);  // no rows: only the planes are counted
+  } else {
+    std::atomic<int> next{0};
+    parallel_rows(fb.height, std::max(1, threads), [&](int y0, int y1) { band(y0, y1, band_stats[next++]); });
+  }
+  for (const PriorStats& bs : band_stats) {
+    st.valid_planes += bs.valid_planes;
+    st.pixels += bs.pixels;
   }
   return st;
 }

@@ -59,11 +59,17 @@ struct DenseParams {
   int pen_out = 16;        // 8 bits
   bool lr_en = true;
   int lr_thresh = 0;
+  // Post-processing stages of the core (docs/spec-decisions.md, amendments).
+  bool subpixel_en = true;  // SUBPIXEL_EN: parabola offset in the 4 fraction bits
+  int median = 3;           // MEDIAN: 0 = off, 3 = 3x3 median of the output
 };
 
 // Host-side options (H1, H2, H4).
 struct HostParams {
-  int subsample = 8;          // K
+  int subsample = 8;          // K (SPEC §8 rule), used when support_max_points = 0
+  // H2 bound: 0 = SPEC §8 (every K-th record); N > 0 = at most N points,
+  // one per block of the smallest size that gives at most N blocks.
+  int support_max_points = 0;
   bool corners = false;
   bool grid_diffusion = false;
   // Plane validity: -slope_neg < a < slope_pos, as exact fractions
