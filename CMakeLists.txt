@@ -18,6 +18,13 @@ option(ELAS_BUILD_VERIF "Verilate the RTL and build its testbenches" ON)
 # Warnings for our own code only (verilated sources get their own flags).
 set(ELAS_WARNINGS -Wall -Wextra)
 
+# 64-bit file offsets and inode numbers on 32-bit targets (the Cortex-A9):
+# without them readdir() fails with EOVERFLOW on file systems with 64-bit
+# directory cookies (seen under qemu-arm on this machine's file system).
+if(CMAKE_SIZEOF_VOID_P EQUAL 4)
+  add_compile_definitions(_FILE_OFFSET_BITS=64)
+endif()
+
 include(CTest)
 find_package(Threads REQUIRED)
 

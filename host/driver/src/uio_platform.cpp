@@ -228,12 +228,17 @@ UioPlatform::UioPlatform(UioConfig cfg) : cfg_(std::move(cfg)) {
   if (!d)
     throw PlatformError(dir + ": cannot list UIO devices (" + errno_text() +
                         "); the kernel needs CONFIG_UIO_PDRV_GENIRQ and bootargs uio_pdrv_genirq.of_id=generic-uio");
-  while (const dirent* e = ::readdir(d)) {
+  for (;;) {
+    errno = 0;
+    const dirent* e = ::readdir(d);
+    if (!e) break;
     const std::string n = e->d_name;
     if (n.rfind("uio", 0) != 0) continue;
     nodes_.push_back({n, read_attr(dir + "/" + n + "/name")});
   }
+  const int err = errno;  // 0 at the end of the directory
   ::closedir(d);
+  if (err != 0) throw PlatformError(dir + ": listing UIO devices failed (" + std::strerror(err) + ")");
   std::sort(nodes_.begin(), nodes_.end(), [](const UioNode& a, const UioNode& b) {
     return a.node.size() != b.node.size() ? a.node.size() < b.node.size() : a.node < b.node;
   });
