@@ -18,6 +18,13 @@ option(ELAS_BUILD_VERIF "Verilate the RTL and build its testbenches" ON)
 # Warnings for our own code only (verilated sources get their own flags).
 set(ELAS_WARNINGS -Wall -Wextra)
 
+# 64-bit file offsets and inode numbers on 32-bit targets (the Cortex-A9):
+# without them readdir() fails with EOVERFLOW on file systems with 64-bit
+# directory cookies (seen under qemu-arm on this machine's file system).
+if(CMAKE_SIZEOF_VOID_P EQUAL 4)
+  add_compile_definitions(_FILE_OFFSET_BITS=64)
+endif()
+
 include(CTest)
 find_package(Threads REQUIRED)
 
@@ -30,6 +37,9 @@ if(ELAS_BUILD_TESTS)
   add_library(elas_catch_main STATIC cmake/catch_main.cpp)
   target_link_libraries(elas_catch_main PUBLIC Catch2::Catch2)
 endif()
+
+# The OpenCV-free board tool (also what the cross build ships).
+add_subdirectory(host/board)
 
 if(ELAS_BUILD_TOOLS)
   find_package(OpenCV REQUIRED COMPONENTS core imgproc imgcodecs calib3d)

@@ -22,6 +22,7 @@
 #include "eval_set.hpp"
 #include "evaluate.hpp"
 #include "image_io.hpp"
+#include "pipeline_options.hpp"
 #include "postprocess.hpp"
 #ifdef ELAS_HAVE_SIM
 #include "sim_platform.hpp"
@@ -40,15 +41,11 @@ struct UsageError : std::runtime_error {
   using std::runtime_error::runtime_error;
 };
 
-// Options of the pipeline shared by `match` and `eval-set`.
+// Options of the pipeline shared by `match` and `eval-set`: those
+// elas-board takes too (pipeline_options.hpp), and the OpenCV edge's.
 struct PipelineOptions {
-  std::optional<int> disp_num;
-  std::optional<int> dense_window;
+  elas::cli::PipelineOptionValues regs;
   double scale = 1.0;
-  bool lr_off = false;
-  bool support_lr_off = false;
-  bool no_subpixel = false;
-  std::string pen;
   std::string speckle;   // "SIZE,DIFF"
   std::string gap_fill;  // "N" or "full"
   elas::EvalOptions eval;
@@ -131,24 +128,6 @@ elas::Image<float> load_gt(const std::string& path, double gt_scale, double scal
     throw UsageError(fmt::format("{}: ground truth is {}x{} (after --scale), images are {}x{}", path, gt.width,
                                  gt.height, w, h));
   return gt;
-}
-
-void parse_pen(const std::string& text, elas::DenseParams& d) {
-  std::stringstream ss(text);
-  std::string item;
-  int i = 0;
-  while (std::getline(ss, item, ',')) {
-    if (i >= 8) throw UsageError("--pen takes 8 comma-separated values, got more");
-    try {
-      std::size_t used = 0;
-      d.pen[i] = std::stoi(item, &used);
-      if (used != item.size()) throw std::invalid_argument(item);
-    } catch (const std::exception&) {
-      throw UsageError("--pen: '" + item + "' is not an integer");
-    }
-    ++i;
-  }
-  if (i != 8) throw UsageError(fmt::format("--pen takes 8 comma-separated values, got {}", i));
 }
 
 json hardware_json(const elas::driver::FrameStats& hw, const json& sim) {
@@ -281,26 +260,6 @@ std::vector<std::uint16_t> post_process(std::vector<std::uint16_t> disp, int w, 
   return disp;
 }
 
-// The parameters of a run with `disparities` = D and the options applied.
-elas::PipelineParams params_for(const PipelineOptions& o, elas::PipelineParams p, int disparities) {
-  elas::set_disparities(p, disparities);
-  if (o.disp_num) p.support.disp_num = p.dense.disp_num = *o.disp_num;
-  if (o.dense_window) {
-    p.dense.window = *o.dense_window;
-    if (o.pen.empty() && p.dense.window % 2 == 1 && p.dense.window >= 3) {
-      const elas::PenaltyTable t = elas::default_penalties(p.dense.window);
-      p.dense.pen = t.pen;
-      p.dense.pen_out = t.pen_out;
-    }
-  }
-  if (!o.pen.empty()) parse_pen(o.pen, p.dense);
-  p.dense.lr_en = !o.lr_off;
-  p.support.lr_en = !o.support_lr_off;
-  p.dense.subpixel_en = !o.no_subpixel;
-  elas::validate(p);
-  return p;
-}
-
 elas::PipelineInputs pipeline_inputs(const elas::ImageU8& left, const elas::ImageU8& right,
                                      const elas::SparseMap* prior) {
   elas::PipelineInputs in;
@@ -323,7 +282,7 @@ void read_pair(const std::string& lpath, const std::string& rpath, double scale,
 
 int run_match(MatchOptions& o, const elas::PipelineParams& base) {
   if (!(o.pipe.scale > 0)) throw UsageError(fmt::format("--scale {} must be > 0", o.pipe.scale));
-  const elas::PipelineParams p = params_for(o.pipe, base, o.disparities);
+  const elas::PipelineParams p = elas::cli::params_for(o.pipe.regs, base, o.disparities);
   const HostPost post = parse_post(o.pipe);
 
   elas::ImageU8 left, right;
@@ -438,7 +397,7 @@ int run_eval_set(EvalSetOptions& o, const elas::PipelineParams& base) {
   if (!(o.pipe.scale > 0)) throw UsageError(fmt::format("--scale {} must be > 0", o.pipe.scale));
   if (o.threads < 0) throw UsageError(fmt::format("--threads {} must be >= 0", o.threads));
   const HostPost post = parse_post(o.pipe);
-  params_for(o.pipe, base, o.disparities.value_or(base.synth.num_disp));  // options checked before any run
+  elas::cli::params_for(o.pipe.regs, base, o.disparities.value_or(base.synth.num_disp));  // options checked before any run
   std::vector<elas::EvalPair> pairs = elas::discover_pairs(o.dir, o.manifest, o.gt_scale);
   for (auto& pr : pairs) {
     if (o.gt_scale > 0) pr.gt_scale = o.gt_scale;
@@ -456,7 +415,7 @@ int run_eval_set(EvalSetOptions& o, const elas::PipelineParams& base) {
     const elas::Image<float> gt = load_gt(pr.gt, pr.gt_scale, o.pipe.scale, left.width, left.height);
     float max_gt = 0;
     for (float g : gt.px) max_gt = std::max(max_gt, g);
-    elas::PipelineParams p = params_for(o.pipe, base, pr.disparities ? pr.disparities : elas::gt_disparities(max_gt));
+    elas::PipelineParams p = elas::cli::params_for(o.pipe.regs, base, pr.disparities ? pr.disparities : elas::gt_disparities(max_gt));
     p.threads = 1;  // the workers run pairs in parallel
     elas::validate_frame(left.width, left.height, p);
     const auto t0 = std::chrono::steady_clock::now();
@@ -539,38 +498,10 @@ int run_synth(const std::string& dir, int w, int h, unsigned seed) {
 // Options of the pipeline, its registers and the host post-processing,
 // for `match` and `eval-set` alike.
 void add_pipeline_options(CLI::App* c, PipelineOptions& o, elas::PipelineParams& p) {
-  c->add_option("--disp-num", o.disp_num, "DISP_NUM register below D (16..D)");
-  c->add_option("--support-window", p.support.window, "census window of the support stage (odd, 3..13)")->capture_default_str();
-  c->add_option("--dense-window", o.dense_window, "census window of the dense stage (odd, 3..9; default 5; sets the default PEN table)");
-  c->add_option("--subsample", p.host.subsample, "K: keep every K-th support point for the triangulation")->capture_default_str();
-  c->add_option("--max-points", p.host.support_max_points,
-                "H2 bound: at most N points for the triangulation, one per block of a uniform grid (0 = every K-th)")
-      ->capture_default_str();
-  c->add_option("--grid", p.dense.grid_size, "G: grid cell size (GRID_SIZE, 4..64)")->capture_default_str();
+  elas::cli::add_pipeline_options(*c, p, o.regs);
   c->add_option("--scale", o.scale, "resample both images (and the GT) by this factor first")->capture_default_str();
   c->add_flag("--no-column-fill", [&o](std::int64_t) { o.eval.column_fill = false; },
               "evaluation: leave rows without any estimate empty (bad), as SPEC §12's figures do");
-  c->add_flag("--grid-only", p.grid_only, "no triangulation: prior NONE everywhere");
-  auto* adv = c->add_option_group("pipeline registers", "SPEC §11 run-time parameters and the dense core's stages");
-  adv->add_option("--min-candidates", p.support.min_candidates, "MIN_CANDIDATES (2..D)")->capture_default_str();
-  adv->add_option("--m2-excl", p.support.m2_excl, "M2_EXCL: neighbours of d1 excluded from m2 (0..2)")->capture_default_str();
-  adv->add_option("--ratio", p.support.ratio, "RATIO: accept iff 256 m1 < RATIO m2; 0 = shift-sum test")->capture_default_str();
-  adv->add_flag("--no-support-lr", o.support_lr_off, "SUPPORT_LR_EN = 0: no support left-right check");
-  adv->add_option("--support-lr-thresh", p.support.lr_thresh, "SUPPORT_LR_THRESH: |dRs(x - d1) - d1| allowed")->capture_default_str();
-  adv->add_option("--incon-win", p.synth.incon_win, "INCON_WIN: consistency window half-size (synthesis)")->capture_default_str();
-  adv->add_option("--incon-thresh", p.support.incon_thresh, "INCON_THRESH")->capture_default_str();
-  adv->add_option("--min-support", p.support.min_support, "MIN_SUPPORT")->capture_default_str();
-  adv->add_option("--redun-dist", p.support.redun_dist, "REDUN_DIST (0 = off, max 8)")->capture_default_str();
-  adv->add_option("--redun-thresh", p.support.redun_thresh, "REDUN_THRESH")->capture_default_str();
-  adv->add_option("--plane-radius", p.dense.plane_radius, "PLANE_RADIUS (0..7)")->capture_default_str();
-  adv->add_option("--pen", o.pen, "PEN[0..7] as 8 comma-separated values (default 0,5,9,13,15,16,16,16 for Wd 5)");
-  adv->add_option("--pen-out", p.dense.pen_out, "PEN_OUT: cost added outside the plane band")->capture_default_str();
-  adv->add_flag("--no-lr", o.lr_off, "LR_EN = 0: no left-right check");
-  adv->add_option("--lr-thresh", p.dense.lr_thresh, "LR_THRESH")->capture_default_str();
-  adv->add_flag("--no-subpixel", o.no_subpixel, "SUBPIXEL_EN = 0: integer disparities (16 d)");
-  adv->add_option("--median", p.dense.median, "MEDIAN: 3 = 3x3 median of the dense output, 0 = off")->capture_default_str();
-  adv->add_flag("--corners", p.host.corners, "add the four image corners to the support set");
-  adv->add_flag("--grid-diffusion", p.host.grid_diffusion, "OR each grid mask with its 3x3 neighbours");
   auto* host = c->add_option_group("host post-processing", "after the hardware stages; off by default");
   host->add_option("--speckle", o.speckle,
                    "SIZE,DIFF: cv::filterSpeckles, regions of at most SIZE pixels (4-neighbours within DIFF px) become invalid");
@@ -606,7 +537,7 @@ int main(int argc, char** argv) {
       ->check(CLI::IsMember({"ref"}))
       ->capture_default_str();
 #endif
-  m->add_option("--disparities", o.disparities, "D: disparity range 0..D-1 (16..256); sets DISP_NUM too")->capture_default_str();
+  elas::cli::add_disparities_option(*m, o.disparities);
   m->add_option("--color", o.color, "also write a colour-mapped disparity PNG");
   m->add_option("--gt", o.gt, "ground truth to evaluate against (KITTI 16-bit PNG, Middlebury 8-bit PNG/PGM, PFM)");
   m->add_option("--gt-scale", o.gt_scale, "GT value per pixel of disparity (default: 256 for 16-bit, 1 for 8-bit/PFM)");
