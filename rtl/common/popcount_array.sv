@@ -24,6 +24,14 @@
 //             24 bits: 6). Without DspXor the level-A sums are registered in
 //             the first stage's DSP input registers.
 // No reset (pure datapath).
+//
+// Synthesis (SYNTHESIS defined) builds the structure above. Simulation uses
+// a behavioural model with the same function and latency: each lane's count
+// as one $countones, delayed through Latency enabled registers. The
+// structure is thousands of field moves per cycle in Verilator (measured:
+// four fifths of the dense core's simulation time); the model is a few
+// hundred word operations. scripts/check-primitives-equiv.sh proves the two
+// equal (OutWidth at its default: every field holds its sum).
 module popcount_array #(
   parameter int unsigned Lanes     = 128,
   parameter int unsigned Width     = 80,
@@ -54,6 +62,7 @@ module popcount_array #(
     w_at = (WA + s > OutWidth) ? OutWidth : WA + s;
   endfunction
 
+`ifdef SYNTHESIS
   logic [Lanes*NA*WA-1:0] va;   // level-A values
   logic [UserWidth-1:0]   ua;   // side band aligned with va
 
@@ -76,32 +85,17 @@ module popcount_array #(
     logic [NX*48-1:0] xo_unused;  // padding of the last slice
     assign xo_unused = xo;
   end else begin : g_lut
-    // ---- level A in LUTs: 2-bit sums of the XOR triples (n, n + NA, n + 2 NA).
-    // Synthesis instantiates xor_full_adder (two LUT6 each); simulation uses
-    // the same sums as whole-vector operations, because 3,456 tiny instances
-    // make the verilated C++ of a 128-lane array take tens of minutes to
-    // compile. scripts/check-primitives-equiv.sh proves both branches of this
-    // module equal.
+    // ---- level A in LUTs: 2-bit sums of the XOR triples (n, n + NA, n + 2 NA),
+    // each an xor_full_adder (two LUT6).
     for (genvar l = 0; l < Lanes; l++) begin : g_lane
       logic [3*NA-1:0] a, b;
       assign a = (3*NA)'(a_i[l*Width +: Width]);
       assign b = (3*NA)'(b_i[l*Width +: Width]);
-`ifdef SYNTHESIS
       for (genvar n = 0; n < NA; n++) begin : g_v
         xor_full_adder u_fa (
           .a_i({a[2*NA + n], a[NA + n], a[n]}), .b_i({b[2*NA + n], b[NA + n], b[n]}),
           .s_o(va[(l*NA + n)*2]), .c_o(va[(l*NA + n)*2 + 1]));
       end
-`else
-      logic [3*NA-1:0] x;
-      logic [NA-1:0]   s, c;
-      assign x = a ^ b;
-      assign s = x[0 +: NA] ^ x[NA +: NA] ^ x[2*NA +: NA];
-      assign c = (x[0 +: NA] & x[NA +: NA]) | (x[0 +: NA] & x[2*NA +: NA]) | (x[NA +: NA] & x[2*NA +: NA]);
-      for (genvar n = 0; n < NA; n++) begin : g_v
-        assign va[(l*NA + n)*2 +: 2] = {c[n], s[n]};
-      end
-`endif
     end
     assign ua = user_i;
   end
@@ -158,4 +152,85 @@ module popcount_array #(
 
   assign count_o = g_st[Stages].vout;
   assign user_o  = g_st[Stages].u_q;
+`else
+  // ---- simulation: the same tree from stage G up, each stage-G value one
+  // $countones of the input bits below it (G: at most 12 bits per value, so
+  // that a SAT solver relates the two quickly).
+  localparam int unsigned G       = (DspXor ? 3 : 2) < Stages ? (DspXor ? 3 : 2) : Stages;
+  localparam int unsigned NG      = n_at(G);
+  localparam int unsigned Latency = 1 + Stages;
+
+  // the input bits under value j of stage G: level-A value n holds bits n
+  // (DspXor) or n, n + NA, n + 2 NA; stage s adds value i + n_s into i
+  function automatic logic [Width-1:0] group_mask(input int unsigned j);
+    logic [Width-1:0] m;
+    int unsigned v;
+    m = '0;
+    for (int unsigned n = 0; n < NA; n++) begin
+      v = n;
+      for (int unsigned st = 1; st <= G; st++) v = (v >= n_at(st)) ? v - n_at(st) : v;
+      if (v == j)
+        for (int unsigned k = 0; k < (DspXor ? 1 : 3); k++)
+          if (n + k * NA < Width) m[n + k * NA] = 1'b1;
+    end
+    group_mask = m;
+  endfunction
+
+  logic [Lanes*OutWidth-1:0] count_d;
+  for (genvar l = 0; l < Lanes; l++) begin : g_lane
+    localparam int unsigned WG = w_at(G);
+    logic [Width-1:0]   x;
+    logic [NG*WG-1:0]   vg;
+    assign x = a_i[l*Width +: Width] ^ b_i[l*Width +: Width];
+    for (genvar j = 0; j < NG; j++) begin : g_group
+      localparam logic [Width-1:0] Mask = group_mask(j);
+      assign vg[j*WG +: WG] = WG'($countones(x & Mask));
+    end
+    for (genvar st = G + 1; st <= Stages; st++) begin : g_st
+      localparam int unsigned NIn  = n_at(st - 1);
+      localparam int unsigned NOut = n_at(st);
+      localparam int unsigned WIn  = w_at(st - 1);
+      localparam int unsigned WOut = w_at(st);
+      logic [NIn*WIn-1:0]   vin;
+      logic [NOut*WOut-1:0] vout;
+      if (st == G + 1) begin : g_first
+        assign vin = vg;
+      end else begin : g_next
+        assign vin = g_st[st-1].vout;
+      end
+      for (genvar i = 0; i < NOut; i++) begin : g_field
+        if (i + NOut < NIn) begin : g_pair
+          assign vout[i*WOut +: WOut] = WOut'(vin[i*WIn +: WIn]) + WOut'(vin[(i + NOut)*WIn +: WIn]);
+        end else begin : g_odd
+          assign vout[i*WOut +: WOut] = WOut'(vin[i*WIn +: WIn]);
+        end
+      end
+    end
+    if (G == Stages) begin : g_top_group
+      assign count_d[l*OutWidth +: OutWidth] = OutWidth'(vg);
+    end else begin : g_top_tree
+      assign count_d[l*OutWidth +: OutWidth] = OutWidth'(g_st[Stages].vout);
+    end
+  end
+
+  for (genvar k = 0; k < Latency; k++) begin : g_pipe
+    logic [Lanes*OutWidth-1:0] cin, c_q;
+    logic [UserWidth-1:0]      uin, u_q;
+    if (k == 0) begin : g_first
+      assign cin = count_d;
+      assign uin = user_i;
+    end else begin : g_next
+      assign cin = g_pipe[k-1].c_q;
+      assign uin = g_pipe[k-1].u_q;
+    end
+    always_ff @(posedge clk_i) begin
+      if (en_i) begin
+        c_q <= cin;
+        u_q <= uin;
+      end
+    end
+  end
+  assign count_o = g_pipe[Latency-1].c_q;
+  assign user_o  = g_pipe[Latency-1].u_q;
+`endif
 endmodule

@@ -8,6 +8,14 @@
 // Ports:      en_i; a_i/b_i/sum_o[f*Width +: Width].
 // Latency:    1 + InReg enabled cycles.
 // No reset (pure datapath).
+//
+// Synthesis (SYNTHESIS defined) builds the slices. Simulation uses one
+// whole-vector addition with the carries cut where a slice ends (the top
+// bit of a slice's last field is added by XOR, so its carry goes nowhere),
+// which is the slices' result for every input, a carry from one field into
+// the next one of its slice included: a few word operations per cycle
+// instead of a field move per field in Verilator.
+// scripts/check-primitives-equiv.sh proves the two equal.
 module simd_add #(
   parameter int unsigned Fields = 16,
   parameter int unsigned Width  = 3,
@@ -20,8 +28,8 @@ module simd_add #(
   output logic [Fields*Width-1:0] sum_o
 );
   localparam int unsigned F    = 48 / Width;             // fields per slice
+`ifdef SYNTHESIS
   localparam int unsigned NDsp = (Fields + F - 1) / F;
-
   localparam int unsigned Pad  = 48 - F * Width;          // unused top bits per slice
 
   // Static wiring (generate, not loops in always_comb: Verilator does not
@@ -49,4 +57,35 @@ module simd_add #(
 
   logic [NDsp*48-1:0] sum_unused;  // padding between and after the fields
   assign sum_unused = sum;
+`else
+  // cut[b] = 1: bit b is the top bit of the last field of a slice
+  function automatic logic [Fields*Width-1:0] slice_tops();
+    logic [Fields*Width-1:0] m;
+    m = '0;
+    for (int unsigned f = 0; f < Fields; f++)
+      if (f % F == F - 1 || f == Fields - 1) m[f*Width + Width - 1] = 1'b1;
+    slice_tops = m;
+  endfunction
+  localparam logic [Fields*Width-1:0] Cut = slice_tops();
+
+  logic [Fields*Width-1:0] a, b, sum_q;
+  if (InReg) begin : g_in_reg
+    logic [Fields*Width-1:0] a_q, b_q;
+    always_ff @(posedge clk_i) begin
+      if (en_i) begin
+        a_q <= a_i;
+        b_q <= b_i;
+      end
+    end
+    assign a = a_q;
+    assign b = b_q;
+  end else begin : g_in_comb
+    assign a = a_i;
+    assign b = b_i;
+  end
+  always_ff @(posedge clk_i) begin
+    if (en_i) sum_q <= ((a & ~Cut) + (b & ~Cut)) ^ ((a ^ b) & Cut);
+  end
+  assign sum_o = sum_q;
+`endif
 endmodule
