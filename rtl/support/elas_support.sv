@@ -64,7 +64,8 @@ module elas_support #(
   localparam int unsigned YOff   = 32;            // > Rs + Q + 1
   localparam int unsigned AW     = $clog2(MaxWidth);
   localparam int unsigned DistW  = $clog2(RedunDistMax + 1);
-  localparam int unsigned PurgeSteps = 64;        // > pipeline depth (28)
+  localparam int unsigned PurgeSteps = 64 + NumDisp;  // > pipeline depth (D + 19 for Ws 9)
+  localparam int unsigned PurgeW = $clog2(PurgeSteps);
   localparam int unsigned LiveX  = Q + Rs - 1;    // head x of the last centre
   localparam int unsigned WMin   = (SupportWindow > Q + Rs) ? SupportWindow : Q + Rs;
   localparam int unsigned WMax   = (MaxWidth > 4095) ? 4095 : MaxWidth;
@@ -84,10 +85,24 @@ module elas_support #(
     .wr_o(wr), .wr_addr_o(wr_addr), .wr_data_o(wr_data), .wr_strb_o(wr_strb_unused),
     .rd_o(rd_unused), .rd_addr_o(rd_addr), .rd_data_i(rd_data));
 
+  // CTRL bit 1 (SOFT_RESET): one cycle of synchronous reset for everything
+  // but the AXI4-Lite front end, so that a core stuck on a broken stream
+  // (a DMA halted mid-frame) can be recovered without a system reset; the
+  // write's own response still completes. Registers return to their reset
+  // values.
+  logic soft_rst_q, rst_core_n;
+  always_ff @(posedge clk_i) begin
+    if (!rst_ni) soft_rst_q <= 1'b0;
+    else         soft_rst_q <= wr && 32'(wr_addr) == elas_regmap_pkg::REG_CTRL && wr_data[1];
+  end
+  assign rst_core_n = rst_ni && !soft_rst_q;
+
   logic [15:0] width_q, height_q, disp_num_q, min_cand_q;
   logic [1:0]  m2_excl_q;
   logic [7:0]  ratio_q, incon_thresh_q, min_support_q, redun_thresh_q;
   logic [7:0]  redun_dist_q;
+  logic        lr_en_q;
+  logic [7:0]  lr_thresh_q;
   logic [6:0]  irq_en_q;
   logic [6:1]  status_q;           // DONE, ERR_CONFIG, ERR_SHORT, ERR_LONG (+ 2 unused)
   logic        start_req_q;
@@ -102,7 +117,7 @@ module elas_support #(
   logic ev_done, ev_config, ev_short, ev_long, start_take;
 
   always_ff @(posedge clk_i) begin
-    if (!rst_ni) begin
+    if (!rst_core_n) begin
       width_q        <= '0;
       height_q       <= '0;
       disp_num_q     <= 16'(NumDisp);
@@ -110,9 +125,11 @@ module elas_support #(
       m2_excl_q      <= 2'd1;
       ratio_q        <= 8'd205;
       incon_thresh_q <= 8'd1;
-      min_support_q  <= 8'd20;
+      min_support_q  <= 8'd12;
       redun_dist_q   <= 8'd0;
       redun_thresh_q <= 8'd0;
+      lr_en_q        <= 1'b1;
+      lr_thresh_q    <= 8'd1;
       irq_en_q       <= '0;
       status_q       <= '0;
       start_req_q    <= 1'b0;
@@ -131,6 +148,8 @@ module elas_support #(
           elas_regmap_pkg::REG_MIN_SUPPORT:    min_support_q <= wr_data[7:0];
           elas_regmap_pkg::REG_REDUN_DIST:     redun_dist_q <= (wr_data[31:8] != 0) ? 8'hFF : wr_data[7:0];
           elas_regmap_pkg::REG_REDUN_THRESH:   redun_thresh_q <= wr_data[7:0];
+          elas_regmap_pkg::REG_SUPPORT_LR_EN:     lr_en_q <= wr_data[0];
+          elas_regmap_pkg::REG_SUPPORT_LR_THRESH: lr_thresh_q <= wr_data[7:0];
           default: ;
         endcase
       end
@@ -174,6 +193,8 @@ module elas_support #(
       elas_regmap_pkg::REG_MIN_SUPPORT:    rd_data = 32'(min_support_q);
       elas_regmap_pkg::REG_REDUN_DIST:     rd_data = 32'(redun_dist_q);
       elas_regmap_pkg::REG_REDUN_THRESH:   rd_data = 32'(redun_thresh_q);
+      elas_regmap_pkg::REG_SUPPORT_LR_EN:     rd_data = 32'(lr_en_q);
+      elas_regmap_pkg::REG_SUPPORT_LR_THRESH: rd_data = 32'(lr_thresh_q);
       default: ;
     endcase
   end
@@ -181,7 +202,7 @@ module elas_support #(
   logic [6:0] status_all;
   assign status_all = {status_q, busy};
   always_ff @(posedge clk_i) begin
-    if (!rst_ni) irq_o <= 1'b0;
+    if (!rst_core_n) irq_o <= 1'b0;
     else         irq_o <= |(status_all & irq_en_q);
   end
 
@@ -190,7 +211,7 @@ module elas_support #(
   // =====================================================================
   typedef enum logic [1:0] {S_PURGE, S_IDLE, S_RUN} state_e;
   state_e state_q;
-  logic [6:0] purge_q;
+  logic [PurgeW-1:0] purge_q;
 
   // Configuration check (SPEC §10), registered off the START path. A START
   // is not taken in the cycle after a register write, so the check always
@@ -198,7 +219,7 @@ module elas_support #(
   logic cfg_ok, cfg_ok_q, wr_prev_q;
   assign cfg_ok = cfg_ok_q;
   always_ff @(posedge clk_i) begin
-    if (!rst_ni) begin
+    if (!rst_core_n) begin
       cfg_ok_q  <= 1'b0;
       wr_prev_q <= 1'b0;
     end else begin
@@ -216,7 +237,8 @@ module elas_support #(
   logic [YW-1:0]    f_hlast, f_live_y, f_yint_max;
   logic             f_dn_ok;
   logic [1:0]       f_excl;
-  logic [7:0]       f_ratio, f_ithr, f_minsup, f_rthr;
+  logic [7:0]       f_ratio, f_ithr, f_minsup, f_rthr, f_lr_thr;
+  logic             f_lr_en;
   logic [DistW-1:0] f_rdist;
 
   logic        packer_busy, packer_done;
@@ -227,14 +249,14 @@ module elas_support #(
   assign busy       = state_q != S_IDLE || packer_busy;   // also while purging after reset
 
   always_ff @(posedge clk_i) begin
-    if (!rst_ni) begin
+    if (!rst_core_n) begin
       state_q <= S_PURGE;
       purge_q <= '0;
     end else begin
       case (state_q)
         S_PURGE: begin
           purge_q <= purge_q + 1;
-          if (purge_q == 7'(PurgeSteps - 1)) state_q <= S_IDLE;
+          if (purge_q == PurgeW'(PurgeSteps - 1)) state_q <= S_IDLE;
         end
         S_IDLE: if (start_take && cfg_ok) state_q <= S_RUN;
         S_RUN:  if (packer_done) state_q <= S_IDLE;
@@ -262,6 +284,8 @@ module elas_support #(
       f_minsup   <= min_support_q;
       f_rdist    <= DistW'(redun_dist_q);
       f_rthr     <= redun_thresh_q;
+      f_lr_en    <= lr_en_q;
+      f_lr_thr   <= lr_thresh_q;
     end
   end
 
@@ -273,7 +297,7 @@ module elas_support #(
   logic [15:0] prior_unused;
   assign prior_unused = pix_data[31:16];
   axis_skid_buffer #(.DataWidth(33)) u_in (
-    .clk_i, .rst_ni,
+    .clk_i, .rst_ni(rst_core_n),
     .s_valid_i(s_axis_pix_tvalid), .s_ready_o(s_axis_pix_tready), .s_data_i({s_axis_pix_tlast, s_axis_pix_tdata}),
     .m_valid_o(pix_valid), .m_ready_i(pix_pop), .m_data_o({pix_last, pix_data}));
 
@@ -295,7 +319,7 @@ module elas_support #(
   assign ev_long  = adv && px_from_in && !pix_last && head_last_px;
 
   always_ff @(posedge clk_i) begin
-    if (!rst_ni) begin
+    if (!rst_core_n) begin
       hx_q    <= '0;
       hy_q    <= YW'(YOff);
       in_rows_q <= 1'b0;
@@ -383,14 +407,15 @@ module elas_support #(
   assign match_ok  = interior && cx_c >= f_xcand && f_dn_ok;
 
   // =====================================================================
-  // F2: support matching, 16 cycles
+  // F2: support matching and its left-right check, D + 10 cycles (Ws 9)
   // =====================================================================
   logic          s_valid;
   logic [7:0]    s_d;
   logic [PW-1:0] s_pos;
   support_matcher #(.NumDisp(NumDisp), .Bits(Bits), .InfoWidth(PW)) u_match (
     .clk_i, .en_i(adv), .desc_l_i(desc_l), .desc_r_i(desc_r), .row_first_i(row_first),
-    .grow_i(grow), .ok_i(match_ok), .info_i(pos_d[2]), .excl_i(f_excl), .ratio_i(f_ratio),
+    .grow_i(grow), .interior_i(interior), .ok_i(match_ok), .info_i(pos_d[2]), .excl_i(f_excl),
+    .ratio_i(f_ratio), .lr_en_i(f_lr_en), .lr_thresh_i(f_lr_thr),
     .s_valid_o(s_valid), .s_d_o(s_d), .info_o(s_pos));
 
   // =====================================================================
@@ -426,14 +451,14 @@ module elas_support #(
   assign k_last = k_live && k_x == f_wm1 && k_y == f_hlast;
 
   record_packer #(.CountWidth(24)) u_pack (
-    .clk_i, .rst_ni, .start_i(start_take), .en_i(adv && state_q == S_RUN),
+    .clk_i, .rst_ni(rst_core_n), .start_i(start_take), .en_i(adv && state_q == S_RUN),
     .kept_i(k_valid && k_live && k_y_in), .x_i(k_x), .y_i(k_row), .d_i(k_d),
     .last_i(k_last), .abort_i(start_take && !cfg_ok), .ready_i(out_ready),
     .valid_o(rec_valid), .data_o(rec_data), .last_o(rec_last),
     .busy_o(packer_busy), .done_o(packer_done), .count_o(points));
 
   axis_skid_buffer #(.DataWidth(33)) u_out (
-    .clk_i, .rst_ni,
+    .clk_i, .rst_ni(rst_core_n),
     .s_valid_i(rec_valid), .s_ready_o(out_ready), .s_data_i({rec_last, rec_data}),
     .m_valid_o(m_axis_sup_tvalid), .m_ready_i(m_axis_sup_tready), .m_data_o({m_axis_sup_tlast, m_axis_sup_tdata}));
 
@@ -444,7 +469,7 @@ module elas_support #(
   // Counters
   // =====================================================================
   always_ff @(posedge clk_i) begin
-    if (!rst_ni) begin
+    if (!rst_core_n) begin
       cycles_q     <= '0;
       in_stalls_q  <= '0;
       out_stalls_q <= '0;
@@ -464,11 +489,11 @@ module elas_support #(
   end
 
 `ifndef SYNTHESIS
-  a_in_rows : assert property (@(posedge clk_i) disable iff (!rst_ni)
+  a_in_rows : assert property (@(posedge clk_i) disable iff (!rst_core_n)
     state_q == S_RUN |-> in_rows_q == (hy_q <= f_hlast));
-  a_pix_never_lost : assert property (@(posedge clk_i) disable iff (!rst_ni)
+  a_pix_never_lost : assert property (@(posedge clk_i) disable iff (!rst_core_n)
     pix_pop |-> pix_valid || !px_from_in || drop_q);
-  a_out_accepts : assert property (@(posedge clk_i) disable iff (!rst_ni)
+  a_out_accepts : assert property (@(posedge clk_i) disable iff (!rst_core_n)
     rec_valid |-> out_ready);
 `endif
 endmodule

@@ -58,7 +58,11 @@ class DenseBench {
     sim_.add(grid_);
     sim_.add(out_);
     sim_.add(axil_);
+    // Nothing is taken while in reset: TVALID is a flop and shows its
+    // power-up value until the first clock edge in (synchronous) reset.
+    out_.set_in_reset(true);
     sim_.reset();
+    out_.set_in_reset(false);
   }
 
   M& model() { return m_; }

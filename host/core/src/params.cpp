@@ -49,6 +49,7 @@ void validate(const SupportParams& p, const SynthParams& s) {
   require_range("MIN_CANDIDATES", p.min_candidates, 2, s.num_disp);
   require_range("M2_EXCL", p.m2_excl, 0, 2);
   require_range("RATIO", p.ratio, 0, 255);
+  require_range("SUPPORT_LR_THRESH", p.lr_thresh, 0, 255);
   require_range("INCON_THRESH", p.incon_thresh, 0, 255);
   require_range("MIN_SUPPORT", p.min_support, 0, (2 * s.incon_win + 1) * (2 * s.incon_win + 1));
   require_range("REDUN_DIST", p.redun_dist, 0, s.redun_dist_max);
@@ -67,6 +68,8 @@ void validate(const DenseParams& p, const SynthParams& s) {
 
 void validate(const HostParams& p) {
   require_range("subsample", p.subsample, 1, 1 << 20);
+  require_range("support_max_points (H2 bound)", p.support_max_points, 0, 1 << 24);
+  if (p.support_max_points == 1) throw ParamError("support_max_points (H2 bound) = 1 must be 0 (off) or at least 2");
   if (p.slope_min_den <= 0 || p.slope_max_den <= 0) throw ParamError("slope thresholds need positive denominators");
 }
 

@@ -11,6 +11,8 @@ namespace {
 class StageClock {
  public:
   explicit StageClock(std::vector<StageTime>& out) : out_(out), t0_(std::chrono::steady_clock::now()) {}
+  // Forgets the time since the last lap (another clock timed it).
+  void restart() { t0_ = std::chrono::steady_clock::now(); }
   void lap(const char* name) {
     const auto t1 = std::chrono::steady_clock::now();
     out_.push_back({name, std::chrono::duration<double, std::milli>(t1 - t0_).count()});
@@ -61,24 +63,8 @@ PipelineResult run_pipeline(const PipelineInputs& in, const PipelineParams& p) {
   r.records = pack_records(r.kept);
   clock.lap("F4 records");
 
-  // H1
-  r.grid = build_grid(r.kept, r.width, r.height, p.dense.grid_size, p.dense.disp_num, p.synth.num_disp,
-                      p.host.grid_diffusion);
-  clock.lap("H1 grid vectors");
-
-  // H2..H4
-  if (in.prior_override) {
-    set_prior(r.frame, *in.prior_override);
-    clock.lap("H4 prior (from file)");
-  } else if (!p.grid_only && in.triangulate) {
-    r.used = subsample(r.kept, p.host.subsample);
-    if (p.host.corners) add_corners(r.used, r.width, r.height);
-    clock.lap("H2 subsample");
-    r.triangles = in.triangulate(r.used);
-    clock.lap("H3 delaunay");
-    r.prior_stats = rasterize_prior(r.frame, r.used, r.triangles, p.dense.disp_num, p.host);
-    clock.lap("H4 planes + prior");
-  }
+  run_host_stages(r, in, p);
+  clock.restart();
 
   // F5
   const CensusImage cdl = census_transform(*in.left, p.dense.window, threads);
@@ -87,6 +73,31 @@ PipelineResult run_pipeline(const PipelineInputs& in, const PipelineParams& p) {
   r.dense = dense_match(cdl, cdr, r.frame, r.grid, p.dense, threads);
   clock.lap("F5 dense match + LR");
   return r;
+}
+
+void run_host_stages(PipelineResult& r, const PipelineInputs& in, const PipelineParams& p) {
+  StageClock clock(r.stages);
+  r.grid = build_grid(r.kept, r.width, r.height, p.dense.grid_size, p.dense.disp_num, p.synth.num_disp,
+                      p.host.grid_diffusion);
+  clock.lap("H1 grid vectors");
+
+  r.used.clear();
+  r.triangles.clear();
+  r.prior_stats = {};
+  if (in.prior_override) {
+    set_prior(r.frame, *in.prior_override);
+    clock.lap("H4 prior (from file)");
+  } else if (!p.grid_only && in.triangulate) {
+    r.used = subsample(r.kept, p.host, r.width, r.height);
+    if (p.host.corners) add_corners(r.used, r.width, r.height);
+    clock.lap("H2 subsample");
+    r.triangles = in.triangulate(r.used);
+    clock.lap("H3 delaunay");
+    r.prior_stats = rasterize_prior(r.frame, r.used, r.triangles, p.dense.disp_num, p.host, resolve_threads(p.threads));
+    clock.lap("H4 planes + prior");
+  } else {
+    r.frame.clear_prior();
+  }
 }
 
 }  // namespace elas
