@@ -7,14 +7,21 @@
 #     at most 2 registers, so their state is a function of the last 2 inputs
 #     and 6 cycles cover every behaviour;
 #   rtl/common/xor_full_adder.sv (combinational): SAT proof for all inputs;
-#   rtl/common/popcount_array.sv, whose level A is instantiated LUT6 pairs in
-#     synthesis and vector expressions in simulation: 3 lanes of 80 and of
-#     24 bits (every field packing case: fields straddle DSP slices), SAT
-#     over latency + 2 cycles.
+#   rtl/common/simd_add.sv, DSP slices in synthesis, one whole-vector
+#     addition with the carries cut at the slice tops in simulation: 13
+#     fields of 9 bits (the dense costs' packing: 5 fields and 3 unused bits
+#     per slice, a partial last slice) and 17 of 3 bits with InReg (16
+#     fields, no unused bit), SAT over latency + 2 cycles; the full set adds
+#     the dense core's 128 x 9 bits;
+#   rtl/common/popcount_array.sv, LUT6 pairs (or DSP XOR) and SIMD DSP
+#     stages in synthesis, per-lane word operations in simulation: 3 lanes
+#     of 80 and of 24 bits (every field packing case: fields straddle DSP
+#     slices), SAT over latency + 2 cycles.
 # Yosys defines SYNTHESIS by default: -nosynthesis reads the behavioural one.
 # Usage: scripts/check-primitives-equiv.sh [--quick]   (exit 0 = all equivalent)
-#   --quick skips the 80-bit popcount_array proof (about 4 minutes; run by
-#   `make check-primitives`); ctest runs the quick set.
+#   --quick skips the 80-bit popcount_array and the 128-field simd_add
+#   proofs (minutes each; run by `make check-primitives`); ctest runs the
+#   quick set.
 set -euo pipefail
 root=$(cd "$(dirname "$0")/.." && pwd)
 cells=${YOSYS_DATDIR:-/usr/share/yosys}/xilinx/cells_sim.v
@@ -50,8 +57,12 @@ check dsp_alu48 "$root/rtl/common/dsp_alu48.sv" 6 "-chparam InReg 0 -chparam Xor
 check dsp_alu48 "$root/rtl/common/dsp_alu48.sv" 6 "-chparam InReg 1 -chparam Xor 1" "dsp_alu48 XOR InReg=1 (6 cycles)"
 check xor_full_adder "$root/rtl/common/xor_full_adder.sv" 1 "" "xor_full_adder (all 64 inputs)"
 c=$root/rtl/common
+sa="$c/dsp_alu48.sv $c/simd_add.sv"
+check simd_add "$sa" 3 "-chparam Fields 13 -chparam Width 9 -chparam InReg 0" "simd_add 13 x 9 bits (3 cycles)"
+check simd_add "$sa" 4 "-chparam Fields 17 -chparam Width 3 -chparam InReg 1" "simd_add InReg=1 17 x 3 bits (4 cycles)"
 pa="$c/dsp_alu48.sv $c/simd_add.sv $c/xor_full_adder.sv $c/popcount_array.sv"
 check popcount_array "$pa" 6 "-chparam Lanes 3 -chparam Width 24 -chparam UserWidth 1" "popcount_array 3 x 24 bits (6 cycles)"
 check popcount_array "$pa" 8 "-chparam Lanes 3 -chparam Width 24 -chparam UserWidth 1 -chparam DspXor 1" "popcount_array DspXor 3 x 24 bits (8 cycles)"
 [[ "${1:-}" == --quick ]] && exit 0
 check popcount_array "$pa" 8 "-chparam Lanes 3 -chparam Width 80 -chparam UserWidth 1" "popcount_array 3 x 80 bits (8 cycles)"
+check simd_add "$sa" 3 "-chparam Fields 128 -chparam Width 9 -chparam InReg 0" "simd_add 128 x 9 bits, the dense costs (3 cycles)"

@@ -26,12 +26,14 @@
 // No reset (pure datapath).
 //
 // Synthesis (SYNTHESIS defined) builds the structure above. Simulation uses
-// a behavioural model with the same function and latency: each lane's count
-// as one $countones, delayed through Latency enabled registers. The
-// structure is thousands of field moves per cycle in Verilator (measured:
-// four fifths of the dense core's simulation time); the model is a few
-// hundred word operations. scripts/check-primitives-equiv.sh proves the two
-// equal (OutWidth at its default: every field holds its sum).
+// a behavioural model with the same function and latency: the level-A
+// values of a lane as a few word operations, each stage-G value (G = 2, or
+// 3 with DspXor) one masked $countones of them, the stages above G per lane
+// in machine words, the result delayed through Latency enabled registers.
+// The structure is thousands of field moves per cycle in Verilator (it was
+// four fifths of the dense core's simulation time).
+// scripts/check-primitives-equiv.sh proves the two equal (OutWidth at its
+// default: every field holds its sum).
 module popcount_array #(
   parameter int unsigned Lanes     = 128,
   parameter int unsigned Width     = 80,
@@ -153,48 +155,39 @@ module popcount_array #(
   assign count_o = g_st[Stages].vout;
   assign user_o  = g_st[Stages].u_q;
 `else
-  // ---- simulation: the same tree from stage G up, each stage-G value one
-  // $countones of the input bits below it (G: at most 12 bits per value, so
-  // that a SAT solver relates the two quickly).
-  localparam int unsigned G       = (DspXor ? 3 : 2) < Stages ? (DspXor ? 3 : 2) : Stages;
-  localparam int unsigned NG      = n_at(G);
+  // ---- simulation: per lane, the same level-A values (DspXor: the XOR
+  // bits; else the full adders' sum and carry bits as word operations) and
+  // the same tree of additions, every signal of a lane in machine words
+  // instead of fields spread over 48-bit slices; then Latency enabled
+  // registers.
   localparam int unsigned Latency = 1 + Stages;
 
-  // the input bits under value j of stage G: level-A value n holds bits n
-  // (DspXor) or n, n + NA, n + 2 NA; stage s adds value i + n_s into i
-  function automatic logic [Width-1:0] group_mask(input int unsigned j);
-    logic [Width-1:0] m;
-    int unsigned v;
-    m = '0;
-    for (int unsigned n = 0; n < NA; n++) begin
-      v = n;
-      for (int unsigned st = 1; st <= G; st++) v = (v >= n_at(st)) ? v - n_at(st) : v;
-      if (v == j)
-        for (int unsigned k = 0; k < (DspXor ? 1 : 3); k++)
-          if (n + k * NA < Width) m[n + k * NA] = 1'b1;
-    end
-    group_mask = m;
-  endfunction
-
+  logic [Lanes*Width-1:0]    x_all;
   logic [Lanes*OutWidth-1:0] count_d;
+  assign x_all = a_i ^ b_i;
   for (genvar l = 0; l < Lanes; l++) begin : g_lane
-    localparam int unsigned WG = w_at(G);
-    logic [Width-1:0]   x;
-    logic [NG*WG-1:0]   vg;
-    assign x = a_i[l*Width +: Width] ^ b_i[l*Width +: Width];
-    for (genvar j = 0; j < NG; j++) begin : g_group
-      localparam logic [Width-1:0] Mask = group_mask(j);
-      assign vg[j*WG +: WG] = WG'($countones(x & Mask));
+    logic [NA*WA-1:0] va;   // level-A values
+    if (DspXor) begin : g_xor
+      assign va = x_all[l*Width +: Width];
+    end else begin : g_fa
+      logic [3*NA-1:0] x;
+      logic [NA-1:0]   s, c;   // 2 c[n] + s[n] = bits n + n + NA + n + 2 NA
+      assign x = (3*NA)'(x_all[l*Width +: Width]);
+      assign s = x[0 +: NA] ^ x[NA +: NA] ^ x[2*NA +: NA];
+      assign c = (x[0 +: NA] & x[NA +: NA]) | (x[0 +: NA] & x[2*NA +: NA]) | (x[NA +: NA] & x[2*NA +: NA]);
+      for (genvar n = 0; n < NA; n++) begin : g_v
+        assign va[n*2 +: 2] = {c[n], s[n]};
+      end
     end
-    for (genvar st = G + 1; st <= Stages; st++) begin : g_st
+    for (genvar st = 1; st <= Stages; st++) begin : g_st
       localparam int unsigned NIn  = n_at(st - 1);
       localparam int unsigned NOut = n_at(st);
       localparam int unsigned WIn  = w_at(st - 1);
       localparam int unsigned WOut = w_at(st);
       logic [NIn*WIn-1:0]   vin;
       logic [NOut*WOut-1:0] vout;
-      if (st == G + 1) begin : g_first
-        assign vin = vg;
+      if (st == 1) begin : g_first
+        assign vin = va;
       end else begin : g_next
         assign vin = g_st[st-1].vout;
       end
@@ -206,11 +199,7 @@ module popcount_array #(
         end
       end
     end
-    if (G == Stages) begin : g_top_group
-      assign count_d[l*OutWidth +: OutWidth] = OutWidth'(vg);
-    end else begin : g_top_tree
-      assign count_d[l*OutWidth +: OutWidth] = OutWidth'(g_st[Stages].vout);
-    end
+    assign count_d[l*OutWidth +: OutWidth] = g_st[Stages].vout;
   end
 
   for (genvar k = 0; k < Latency; k++) begin : g_pipe
