@@ -11,17 +11,17 @@
 #     addition with the carries cut at the slice tops in simulation: 13
 #     fields of 9 bits (the dense costs' packing: 5 fields and 3 unused bits
 #     per slice, a partial last slice) and 17 of 3 bits with InReg (16
-#     fields, no unused bit), SAT over latency + 2 cycles; the full set adds
-#     the dense core's 128 x 9 bits;
+#     fields, no unused bit), SAT over latency + 2 cycles (slices are
+#     independent in both branches; 128 x 9 bits at once did not finish in
+#     20 minutes);
 #   rtl/common/popcount_array.sv, LUT6 pairs (or DSP XOR) and SIMD DSP
 #     stages in synthesis, per-lane word operations in simulation: 3 lanes
 #     of 80 and of 24 bits (every field packing case: fields straddle DSP
 #     slices), SAT over latency + 2 cycles.
 # Yosys defines SYNTHESIS by default: -nosynthesis reads the behavioural one.
 # Usage: scripts/check-primitives-equiv.sh [--quick]   (exit 0 = all equivalent)
-#   --quick skips the 80-bit popcount_array and the 128-field simd_add
-#   proofs (minutes each; run by `make check-primitives`); ctest runs the
-#   quick set.
+#   --quick skips the 80-bit popcount_array proof (minutes; run by
+#   `make check-primitives`); ctest runs the quick set.
 set -euo pipefail
 root=$(cd "$(dirname "$0")/.." && pwd)
 cells=${YOSYS_DATDIR:-/usr/share/yosys}/xilinx/cells_sim.v
@@ -65,4 +65,3 @@ check popcount_array "$pa" 6 "-chparam Lanes 3 -chparam Width 24 -chparam UserWi
 check popcount_array "$pa" 8 "-chparam Lanes 3 -chparam Width 24 -chparam UserWidth 1 -chparam DspXor 1" "popcount_array DspXor 3 x 24 bits (8 cycles)"
 [[ "${1:-}" == --quick ]] && exit 0
 check popcount_array "$pa" 8 "-chparam Lanes 3 -chparam Width 80 -chparam UserWidth 1" "popcount_array 3 x 80 bits (8 cycles)"
-check simd_add "$sa" 3 "-chparam Fields 128 -chparam Width 9 -chparam InReg 0" "simd_add 128 x 9 bits, the dense costs (3 cycles)"
