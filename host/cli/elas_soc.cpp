@@ -4,6 +4,7 @@
 #include <CLI/CLI.hpp>
 #include <chrono>
 #include <cstdio>
+#include <ctime>
 #include <filesystem>
 #include <fmt/core.h>
 #include <fmt/format.h>
@@ -156,8 +157,9 @@ void print_hardware(const elas::driver::FrameStats& hw, const json& sim) {
                  c["busy_cycles"].get<std::uint64_t>());
   }
   if (sim.contains("wall_s"))
-    fmt::print("simulation: {} cycles in {:.2f} s ({:.0f} cycles/s)\n", sim["cycles"].get<std::uint64_t>(),
-               sim["wall_s"].get<double>(), sim["cycles_per_s"].get<double>());
+    fmt::print("simulation: {} cycles in {:.2f} s ({:.0f} cycles/s; {:.2f} s CPU with the host stages)\n",
+               sim["cycles"].get<std::uint64_t>(), sim["wall_s"].get<double>(), sim["cycles_per_s"].get<double>(),
+               sim.value("cpu_s", 0.0));
 }
 
 json zc706_json(const elas::driver::Zc706Model& m) {
@@ -195,8 +197,12 @@ BackendRun run_sim(const elas::PipelineInputs& in, elas::PipelineParams p, const
                                  p.synth.incon_win, hw.synth.incon_win));
   drv.configure(hw);
   const auto t0 = std::chrono::steady_clock::now();
+  const std::clock_t c0 = std::clock();
   elas::driver::DriverResult dr = drv.run_frame(in);
   const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  // CPU of every thread of the process: the simulation and the host stages
+  // between the passes (a loaded machine stretches the wall time, not this)
+  const double cpu = static_cast<double>(std::clock() - c0) / CLOCKS_PER_SEC;
   json dma = json::array();
   for (const auto& c : plat.dma_stats())
     dma.push_back({{"channel", c.channel}, {"bytes", c.stats.bytes}, {"busy_cycles", c.stats.busy_cycles}});
@@ -206,6 +212,7 @@ BackendRun run_sim(const elas::PipelineInputs& in, elas::PipelineParams p, const
               {"cycles", plat.cycles()},
               {"evaluated_cycles", evaluated},
               {"wall_s", wall},
+              {"cpu_s", cpu},
               {"cycles_per_s", wall > 0 ? plat.cycles() / wall : 0.0}};
   for (const auto& v : plat.violations()) throw std::runtime_error("DMA model: " + v);
   return {std::move(dr.pipeline), dr.stats, sim, false};

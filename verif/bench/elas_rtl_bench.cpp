@@ -1,10 +1,12 @@
 // elas-rtl-bench: one random frame through a verilated accelerator with no
 // back-pressure; prints cycles, pixels, cycles per pixel and simulation
-// speed. Usage: elas-rtl-bench <command> [options]
+// speed, per wall second and per CPU second of this process (the figure
+// that a loaded machine disturbs least). Usage: elas-rtl-bench <command> [options]
 //
 // Adding a core: write `int bench_<core>(const Args&)` and add one line to
 // kCommands (guarded by the macro its CMake sets, e.g. ELAS_HAVE_DENSE).
 #include <chrono>
+#include <ctime>
 #include <cstdint>
 #include <cstdio>
 #include <cstdlib>
@@ -61,22 +63,38 @@ struct Result {
   std::uint64_t cycles;     // START to the last output beat
   std::uint64_t outputs;    // output beats of the frame
   double seconds;           // wall time of the simulation
+  double cpu_seconds;       // CPU time of this process over the same span
+};
+
+// Wall and CPU time since construction.
+class Stopwatch {
+ public:
+  double wall() const { return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0_).count(); }
+  double cpu() const { return static_cast<double>(std::clock() - c0_) / CLOCKS_PER_SEC; }
+
+ private:
+  std::chrono::steady_clock::time_point t0_ = std::chrono::steady_clock::now();
+  std::clock_t c0_ = std::clock();
 };
 
 void print(const Result& r, bool json) {
   const double px = static_cast<double>(r.width) * r.height;
   const double cpp = static_cast<double>(r.cycles) / px;
   const double speed = static_cast<double>(r.cycles) / r.seconds;
+  const double cpu_speed = r.cpu_seconds > 0 ? static_cast<double>(r.cycles) / r.cpu_seconds : 0.0;
   if (json) {
     std::printf(
         "{\"core\": \"%s\", \"width\": %d, \"height\": %d, \"pixels\": %.0f, \"cycles\": %llu, "
-        "\"cycles_per_pixel\": %.4f, \"output_beats\": %llu, \"sim_seconds\": %.3f, \"cycles_per_second\": %.0f}\n",
+        "\"cycles_per_pixel\": %.4f, \"output_beats\": %llu, \"sim_seconds\": %.3f, \"cycles_per_second\": %.0f, "
+        "\"cpu_seconds\": %.3f, \"cycles_per_cpu_second\": %.0f}\n",
         r.core, r.width, r.height, px, static_cast<unsigned long long>(r.cycles), cpp,
-        static_cast<unsigned long long>(r.outputs), r.seconds, speed);
+        static_cast<unsigned long long>(r.outputs), r.seconds, speed, r.cpu_seconds, cpu_speed);
   } else {
-    std::printf("%s %dx%d: %llu cycles, %.0f pixels, %.4f cycles/pixel, %llu output beats, %.3f s, %.0f cycles/s\n",
-                r.core, r.width, r.height, static_cast<unsigned long long>(r.cycles), px, cpp,
-                static_cast<unsigned long long>(r.outputs), r.seconds, speed);
+    std::printf(
+        "%s %dx%d: %llu cycles, %.0f pixels, %.4f cycles/pixel, %llu output beats, %.3f s, %.0f cycles/s "
+        "(%.3f s CPU, %.0f cycles per CPU second)\n",
+        r.core, r.width, r.height, static_cast<unsigned long long>(r.cycles), px, cpp,
+        static_cast<unsigned long long>(r.outputs), r.seconds, speed, r.cpu_seconds, cpu_speed);
   }
 }
 
@@ -100,10 +118,10 @@ int bench_support(const Args& a) {
   tb.configure(w, h, p);
   tb.src().push_frame(fb.words);
   const std::uint64_t c0 = tb.sim().cycles();
-  const auto t0 = std::chrono::steady_clock::now();
+  const Stopwatch clock;
   tb.start();
   const std::vector<std::uint32_t> out = tb.wait_frame(static_cast<std::uint64_t>(w) * h * 4 + 100000);
-  const double secs = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  const double secs = clock.wall(), cpu = clock.cpu();
   const std::uint64_t cycles = tb.sim().cycles() - c0;
   if (a.flag("check")) {
     elas::SynthParams s;
@@ -112,7 +130,7 @@ int bench_support(const Args& a) {
       return 1;
     }
   }
-  print({"support", w, h, cycles, out.size(), secs}, a.flag("json"));
+  print({"support", w, h, cycles, out.size(), secs, cpu}, a.flag("json"));
   return 0;
 }
 #endif
@@ -137,14 +155,14 @@ int bench_dense(const Args& a) {
       for (int d = 7; d <= 9; ++d) f.grid.set(gx, gy, d);
   elas::verif::DenseBench<Velas_dense128> tb(1);
   tb.configure(w, h, f.params);
-  const auto t0 = std::chrono::steady_clock::now();
+  const Stopwatch clock;
   const elas::verif::DenseRun r = tb.run(f);
-  const double secs = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  const double secs = clock.wall(), cpu = clock.cpu();
   if (a.flag("check") && r.disp != elas::verif::reference_disp(f)) {
     std::fprintf(stderr, "dense: output differs from the reference model\n");
     return 1;
   }
-  print({"dense", w, h, r.cycles, r.disp.size(), secs}, a.flag("json"));
+  print({"dense", w, h, r.cycles, r.disp.size(), secs, cpu}, a.flag("json"));
   return 0;
 }
 #endif
