@@ -24,6 +24,16 @@
 //             24 bits: 6). Without DspXor the level-A sums are registered in
 //             the first stage's DSP input registers.
 // No reset (pure datapath).
+//
+// Synthesis (SYNTHESIS defined) builds the structure above. Simulation uses
+// a behavioural model with the same function and latency: the level-A
+// values of a lane as a few word operations, each stage-G value (G = 2, or
+// 3 with DspXor) one masked $countones of them, the stages above G per lane
+// in machine words, the result delayed through Latency enabled registers.
+// The structure is thousands of field moves per cycle in Verilator (it was
+// four fifths of the dense core's simulation time).
+// scripts/check-primitives-equiv.sh proves the two equal (OutWidth at its
+// default: every field holds its sum).
 module popcount_array #(
   parameter int unsigned Lanes     = 128,
   parameter int unsigned Width     = 80,
@@ -54,6 +64,7 @@ module popcount_array #(
     w_at = (WA + s > OutWidth) ? OutWidth : WA + s;
   endfunction
 
+`ifdef SYNTHESIS
   logic [Lanes*NA*WA-1:0] va;   // level-A values
   logic [UserWidth-1:0]   ua;   // side band aligned with va
 
@@ -76,32 +87,17 @@ module popcount_array #(
     logic [NX*48-1:0] xo_unused;  // padding of the last slice
     assign xo_unused = xo;
   end else begin : g_lut
-    // ---- level A in LUTs: 2-bit sums of the XOR triples (n, n + NA, n + 2 NA).
-    // Synthesis instantiates xor_full_adder (two LUT6 each); simulation uses
-    // the same sums as whole-vector operations, because 3,456 tiny instances
-    // make the verilated C++ of a 128-lane array take tens of minutes to
-    // compile. scripts/check-primitives-equiv.sh proves both branches of this
-    // module equal.
+    // ---- level A in LUTs: 2-bit sums of the XOR triples (n, n + NA, n + 2 NA),
+    // each an xor_full_adder (two LUT6).
     for (genvar l = 0; l < Lanes; l++) begin : g_lane
       logic [3*NA-1:0] a, b;
       assign a = (3*NA)'(a_i[l*Width +: Width]);
       assign b = (3*NA)'(b_i[l*Width +: Width]);
-`ifdef SYNTHESIS
       for (genvar n = 0; n < NA; n++) begin : g_v
         xor_full_adder u_fa (
           .a_i({a[2*NA + n], a[NA + n], a[n]}), .b_i({b[2*NA + n], b[NA + n], b[n]}),
           .s_o(va[(l*NA + n)*2]), .c_o(va[(l*NA + n)*2 + 1]));
       end
-`else
-      logic [3*NA-1:0] x;
-      logic [NA-1:0]   s, c;
-      assign x = a ^ b;
-      assign s = x[0 +: NA] ^ x[NA +: NA] ^ x[2*NA +: NA];
-      assign c = (x[0 +: NA] & x[NA +: NA]) | (x[0 +: NA] & x[2*NA +: NA]) | (x[NA +: NA] & x[2*NA +: NA]);
-      for (genvar n = 0; n < NA; n++) begin : g_v
-        assign va[(l*NA + n)*2 +: 2] = {c[n], s[n]};
-      end
-`endif
     end
     assign ua = user_i;
   end
@@ -158,4 +154,72 @@ module popcount_array #(
 
   assign count_o = g_st[Stages].vout;
   assign user_o  = g_st[Stages].u_q;
+`else
+  // ---- simulation: per lane, the same level-A values (DspXor: the XOR
+  // bits; else the full adders' sum and carry bits as word operations) and
+  // the same tree of additions, every signal of a lane in machine words
+  // instead of fields spread over 48-bit slices; then Latency enabled
+  // registers.
+  localparam int unsigned Latency = 1 + Stages;
+
+  logic [Lanes*Width-1:0]    x_all;
+  logic [Lanes*OutWidth-1:0] count_d;
+  assign x_all = a_i ^ b_i;
+  for (genvar l = 0; l < Lanes; l++) begin : g_lane
+    logic [NA*WA-1:0] va;   // level-A values
+    if (DspXor) begin : g_xor
+      assign va = x_all[l*Width +: Width];
+    end else begin : g_fa
+      logic [3*NA-1:0] x;
+      logic [NA-1:0]   s, c;   // 2 c[n] + s[n] = bits n + n + NA + n + 2 NA
+      assign x = (3*NA)'(x_all[l*Width +: Width]);
+      assign s = x[0 +: NA] ^ x[NA +: NA] ^ x[2*NA +: NA];
+      assign c = (x[0 +: NA] & x[NA +: NA]) | (x[0 +: NA] & x[2*NA +: NA]) | (x[NA +: NA] & x[2*NA +: NA]);
+      for (genvar n = 0; n < NA; n++) begin : g_v
+        assign va[n*2 +: 2] = {c[n], s[n]};
+      end
+    end
+    for (genvar st = 1; st <= Stages; st++) begin : g_st
+      localparam int unsigned NIn  = n_at(st - 1);
+      localparam int unsigned NOut = n_at(st);
+      localparam int unsigned WIn  = w_at(st - 1);
+      localparam int unsigned WOut = w_at(st);
+      logic [NIn*WIn-1:0]   vin;
+      logic [NOut*WOut-1:0] vout;
+      if (st == 1) begin : g_first
+        assign vin = va;
+      end else begin : g_next
+        assign vin = g_st[st-1].vout;
+      end
+      for (genvar i = 0; i < NOut; i++) begin : g_field
+        if (i + NOut < NIn) begin : g_pair
+          assign vout[i*WOut +: WOut] = WOut'(vin[i*WIn +: WIn]) + WOut'(vin[(i + NOut)*WIn +: WIn]);
+        end else begin : g_odd
+          assign vout[i*WOut +: WOut] = WOut'(vin[i*WIn +: WIn]);
+        end
+      end
+    end
+    assign count_d[l*OutWidth +: OutWidth] = g_st[Stages].vout;
+  end
+
+  for (genvar k = 0; k < Latency; k++) begin : g_pipe
+    logic [Lanes*OutWidth-1:0] cin, c_q;
+    logic [UserWidth-1:0]      uin, u_q;
+    if (k == 0) begin : g_first
+      assign cin = count_d;
+      assign uin = user_i;
+    end else begin : g_next
+      assign cin = g_pipe[k-1].c_q;
+      assign uin = g_pipe[k-1].u_q;
+    end
+    always_ff @(posedge clk_i) begin
+      if (en_i) begin
+        c_q <= cin;
+        u_q <= uin;
+      end
+    end
+  end
+  assign count_o = g_pipe[Latency-1].c_q;
+  assign user_o  = g_pipe[Latency-1].u_q;
+`endif
 endmodule
