@@ -1,6 +1,7 @@
-// elas-soc: ELAS stereo matching with the bit-exact reference model of the
-// Zynq pipeline (and, later, the accelerators), host post-processing,
-// evaluation of one map or of a whole dataset, and synthetic test scenes.
+// elas-soc: ELAS stereo matching on the bit-exact reference model of the
+// Zynq pipeline or on the simulated SoC (the driver, AXI DMA models and the
+// verilated cores), host post-processing, evaluation of one map or of a
+// whole dataset, and synthetic test scenes.
 #include <CLI/CLI.hpp>
 #include <chrono>
 #include <cstdio>
