@@ -1,18 +1,17 @@
 #!/usr/bin/env bash
-# `make lint`: verilator --lint-only -Wall on every accelerator top, on its
-# Verilog-2001 wrapper for Vivado (rtl/wrap) and on every reusable block of
-# rtl/common at its default parameters.
+# `make lint` (and the ctest rtl.lint): verilator --lint-only -Wall with the
+# waivers of rtl/lint_waivers.vlt on every accelerator top through its source
+# list (rtl/<core>/elas_<core>.f), on its Verilog-2001 wrapper for Vivado
+# (rtl/wrap, the core's list plus the wrapper) and on every reusable block
+# of rtl/common at its default parameters.
 set -euo pipefail
 root=$(cd "$(dirname "$0")/.." && pwd)
+waivers=$root/rtl/lint_waivers.vlt
 pkgs=$(ls "$root"/rtl/*/*_pkg.sv)
 fail=0
-lint() {  # top, directories searched for modules
+run() {  # top, verilator source arguments
   local top=$1; shift
-  local dirs=()
-  for d in "$@"; do dirs+=(-y "$d"); done
-  local file
-  file=$(find "$root"/rtl -name "$top.sv" -o -name "$top.v" | head -1)
-  if verilator --lint-only -Wall --top-module "$top" "${dirs[@]}" $pkgs "$file"; then
+  if verilator --lint-only -Wall "$waivers" --top-module "$top" "$@"; then
     echo "lint: $top ok"
   else
     echo "lint: $top FAILED"; fail=1
@@ -21,17 +20,12 @@ lint() {  # top, directories searched for modules
 for f in "$root"/rtl/common/*.sv; do
   m=$(basename "$f" .sv)
   [[ "$m" == *_pkg ]] && continue
-  lint "$m" "$root/rtl/common"
+  run "$m" -y "$root/rtl/common" $pkgs "$f"
 done
-for d in "$root"/rtl/*/; do
-  name=$(basename "$d")
-  [[ "$name" == common ]] && continue
-  [[ -f "$d/elas_$name.sv" ]] && lint "elas_$name" "$root/rtl/common" "$d"
-done
-for f in "$root"/rtl/wrap/*_wrap.v; do
-  [[ -f "$f" ]] || continue
-  m=$(basename "$f" .v)
-  core=${m%_wrap}
-  lint "$m" "$root/rtl/common" "$root/rtl/${core#elas_}"
+for list in "$root"/rtl/*/elas_*.f; do
+  top=$(basename "$list" .f)
+  run "$top" -F "$list"
+  wrap=$root/rtl/wrap/${top}_wrap.v
+  [[ -f "$wrap" ]] && run "${top}_wrap" -F "$list" "$wrap"
 done
 exit $fail

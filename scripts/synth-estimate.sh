@@ -8,7 +8,9 @@
 # DSPs). bram_pct counts a RAMB18 as half a RAMB36.
 # Each core is synthesized through its Verilog-2001 wrapper for Vivado
 # (rtl/wrap/<top>_wrap.v, flattened away: the same netlist), so the
-# wrappers cannot rot; the results keep the core's name.
+# wrappers cannot rot; the results keep the core's name. The core's sources
+# are its source list rtl/<dir>/<top>.f (scripts/rtl-sources.sh), the same
+# list Verilator and scripts/lint.sh read.
 # SYNTH_CHPARAM="-set Name Value ..." overrides parameters of the synthesized
 # top (scripts/hw/resource-table.sh uses it for its window sweep).
 # Usage: scripts/synth-estimate.sh [outdir] [top...]   (default: all tops)
@@ -18,7 +20,7 @@ out=${1:-$root/build/synth}
 shift || true
 mkdir -p "$out"
 
-# top  rtl directory (besides rtl/common)  [chparam overrides]
+# top  directory of its source list rtl/<dir>/<top>.f  [chparam overrides]
 TOPS=(
   "elas_support support"
   "elas_dense dense"
@@ -35,9 +37,7 @@ selected() {
 for entry in "${TOPS[@]}"; do
   read -r top dir params <<<"$entry"
   selected "$top" || continue
-  [[ -f "$root/rtl/$dir/$top.sv" ]] || { echo "synth-estimate: $top: rtl/$dir/$top.sv missing, skipped"; continue; }
-  srcs=$(ls "$root"/rtl/common/*_pkg.sv "$root"/rtl/*/*_pkg.sv 2>/dev/null | sort -u
-         ls "$root"/rtl/common/*.sv "$root"/rtl/"$dir"/*.sv | grep -v '_pkg\.sv$')
+  srcs=$("$root"/scripts/rtl-sources.sh "$root/rtl/$dir/$top.f")
   synth_top=$top wrap=
   if [[ -f "$root/rtl/wrap/${top}_wrap.v" ]]; then
     synth_top=${top}_wrap wrap="read_verilog $root/rtl/wrap/${top}_wrap.v;"

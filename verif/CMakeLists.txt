@@ -3,8 +3,31 @@ set(ELAS_RTL_DIR ${CMAKE_SOURCE_DIR}/rtl)
 file(GLOB_RECURSE ELAS_RTL_PKGS CONFIGURE_DEPENDS ${ELAS_RTL_DIR}/*_pkg.sv)
 
 # Lint flags shared by every model: -Wall must stay clean (a warning fails
-# the configure step), protocol assertions are compiled in.
-set(ELAS_VERILATOR_ARGS -Wall --assert -O3 --x-assign unique --x-initial unique)
+# the configure step) but for the waivers of rtl/lint_waivers.vlt (also
+# read by scripts/lint.sh), protocol assertions are compiled in.
+set(ELAS_VERILATOR_ARGS -Wall ${ELAS_RTL_DIR}/lint_waivers.vlt --assert -O3 --x-assign unique --x-initial unique)
+
+# elas_rtl_sources(<var> <list.f>): the sources of a top from its source
+# list (rtl/<dir>/<top>.f: one path a line relative to the list, `//`
+# comments), packages left out (elas_verilate adds them first).
+function(elas_rtl_sources var list)
+  set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS ${list})
+  get_filename_component(dir ${list} DIRECTORY)
+  file(STRINGS ${list} lines)
+  set(srcs)
+  foreach(line ${lines})
+    string(REGEX REPLACE "//.*$" "" line "${line}")
+    string(STRIP "${line}" line)
+    if(line STREQUAL "" OR line MATCHES "_pkg\\.sv$")
+      continue()
+    endif()
+    get_filename_component(path ${dir}/${line} ABSOLUTE)
+    list(APPEND srcs ${path})
+  endforeach()
+  set(${var} ${srcs} PARENT_SCOPE)
+endfunction()
+elas_rtl_sources(ELAS_SUPPORT_RTL ${ELAS_RTL_DIR}/support/elas_support.f)
+elas_rtl_sources(ELAS_DENSE_RTL ${ELAS_RTL_DIR}/dense/elas_dense.f)
 
 # elas_verilate(<target> TOP <module> PREFIX <Vname> SOURCES <.sv...> [ARGS <extra>])
 # Adds a verilated model of TOP to an existing C++ target.
@@ -49,4 +72,15 @@ find_program(ELAS_YOSYS yosys)
 if(ELAS_YOSYS AND NOT CMAKE_CROSSCOMPILING)
   add_test(NAME rtl.primitives_equiv
            COMMAND bash ${CMAKE_SOURCE_DIR}/scripts/check-primitives-equiv.sh --quick)
+endif()
+
+if(NOT CMAKE_CROSSCOMPILING)
+  # The source lists are whole and true (and the check catches a stray file).
+  add_test(NAME rtl.source_lists COMMAND bash ${CMAKE_SOURCE_DIR}/scripts/tests/check-rtl-lists.sh)
+  add_test(NAME rtl.source_lists_self_test COMMAND bash ${CMAKE_SOURCE_DIR}/scripts/tests/check-rtl-lists.sh --self-test)
+  # `make lint`: every top, wrapper and rtl/common block -Wall clean.
+  add_test(NAME rtl.lint COMMAND bash ${CMAKE_SOURCE_DIR}/scripts/lint.sh)
+  # Bad synthesis parameters stop Verilator and Yosys with their message
+  # (needs yosys: a missing one fails, it does not skip).
+  add_test(NAME rtl.param_checks COMMAND bash ${CMAKE_SOURCE_DIR}/scripts/tests/check-param-checks.sh)
 endif()

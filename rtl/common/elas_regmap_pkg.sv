@@ -3,8 +3,7 @@
 // build time (cmake/gen_regmap.cmake), so the driver and the RTL cannot
 // disagree. Keep each constant on one line: `localparam int unsigned NAME = 'hVALUE;`.
 // docs/registers.md explains the semantics.
-// Each core uses only part of the map.
-/* verilator lint_off UNUSEDPARAM */
+// Each core uses only part of the map (waived in rtl/lint_waivers.vlt).
 package elas_regmap_pkg;
 
   // ---- common block (both cores) -------------------------------------
@@ -65,4 +64,3 @@ package elas_regmap_pkg;
   localparam int unsigned STATUS_W1C_MASK    = 'h0000007E;
 
 endpackage
-/* verilator lint_on UNUSEDPARAM */

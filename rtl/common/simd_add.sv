@@ -27,6 +27,9 @@ module simd_add #(
   input  logic [Fields*Width-1:0] b_i,
   output logic [Fields*Width-1:0] sum_o
 );
+  if (Width < 1 || Width > 48 || Fields < 1) begin : g_bad_fields
+    $error("simd_add: Width must be 1..48 (a field fits one DSP48E1 ALU) and Fields >= 1");
+  end
   localparam int unsigned F    = 48 / Width;             // fields per slice
 `ifdef SYNTHESIS
   localparam int unsigned NDsp = (Fields + F - 1) / F;

@@ -51,6 +51,24 @@ module elas_dense #(
   output logic        m_axis_disp_tlast,
   output logic        irq_o
 );
+  // Elaboration-time parameter checks: a generate-scope $error stops the
+  // simulator and Yosys alike (ctest rtl.param_checks tries each).
+  if (DenseWindow % 2 != 1 || DenseWindow < 3 || DenseWindow > 9) begin : g_bad_dense_window
+    $error("elas_dense: DenseWindow must be odd, 3..9");
+  end
+  if (MaxWidth < 16 || MaxWidth > 4096 || (MaxWidth & (MaxWidth - 1)) != 0) begin : g_bad_max_width
+    $error("elas_dense: MaxWidth must be a power of two, 16..4096");
+  end
+  if (NumDisp < 16 || NumDisp > 256) begin : g_bad_num_disp
+    $error("elas_dense: NumDisp must be 16..256");
+  end
+  if (MaxPlaneRadius > 7) begin : g_bad_plane_radius
+    $error("elas_dense: MaxPlaneRadius must be 0..7 (PLANE_RADIUS is 3 bits in the core)");
+  end
+  if (MaxGridCols < 1) begin : g_bad_grid_cols
+    $error("elas_dense: MaxGridCols must be >= 1");
+  end
+
   // SPEC §9 default penalties for this window: R[i] = R0[i] * Wd^2 / 25.
   function automatic logic [7:0] reward(input int unsigned i);
     int unsigned r0;

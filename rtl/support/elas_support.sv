@@ -70,6 +70,21 @@ module elas_support #(
   localparam int unsigned WMin   = (SupportWindow > Q + Rs) ? SupportWindow : Q + Rs;
   localparam int unsigned WMax   = (MaxWidth > 4095) ? 4095 : MaxWidth;
 
+  // Elaboration-time parameter checks: a generate-scope $error stops the
+  // simulator and Yosys alike (ctest rtl.param_checks tries each).
+  if (SupportWindow % 2 != 1 || SupportWindow < 5 || SupportWindow > 13) begin : g_bad_support_window
+    $error("elas_support: SupportWindow must be odd, 5..13");
+  end
+  if (MaxWidth < 16 || MaxWidth > 4096 || (MaxWidth & (MaxWidth - 1)) != 0) begin : g_bad_max_width
+    $error("elas_support: MaxWidth must be a power of two, 16..4096");
+  end
+  if (NumDisp < 16 || NumDisp > 256) begin : g_bad_num_disp
+    $error("elas_support: NumDisp must be 16..256");
+  end
+  if (InconWin < 1 || Rs + InconWin + 1 >= YOff) begin : g_bad_incon_win
+    $error("elas_support: InconWin must be 1..30 - (SupportWindow - 1) / 2");
+  end
+
   // =====================================================================
   // Registers
   // =====================================================================

@@ -5,17 +5,26 @@ namespace eval elas_viv {}
 
 proc elas_viv::log {msg} { puts "elas-vivado: $msg" }
 
-# SystemVerilog sources of a core (packages first) and its Verilog wrapper.
+# SystemVerilog sources of a core (packages first) from its source list
+# rtl/<kind>/elas_<kind>.f (one path a line relative to the list, `//`
+# comments; the list Verilator, lint and Yosys read) and its Verilog wrapper.
 # kind: support or dense.
 proc elas_viv::core_sources {kind} {
   set rtl [file join $elas_hw::root rtl]
-  set pkgs [lsort [glob -directory [file join $rtl common] *_pkg.sv]]
+  set list [file join $rtl $kind elas_${kind}.f]
+  set fh [open $list r]
+  set text [read $fh]
+  close $fh
   set srcs {}
-  foreach f [lsort [concat [glob -directory [file join $rtl common] *.sv] \
-                           [glob -directory [file join $rtl $kind] *.sv]]] {
-    if {![string match *_pkg.sv $f]} { lappend srcs $f }
+  foreach line [split $text "\n"] {
+    regsub {//.*$} $line {} line
+    set line [string trim $line]
+    if {$line eq ""} { continue }
+    set f [file normalize [file join $rtl $kind $line]]
+    if {![file exists $f]} { error "$list: $line: no such file" }
+    lappend srcs $f
   }
-  return [list [concat $pkgs $srcs] [file join $rtl wrap elas_${kind}_wrap.v]]
+  return [list $srcs [file join $rtl wrap elas_${kind}_wrap.v]]
 }
 
 # Every source of both cores: {sv_files v_files}.

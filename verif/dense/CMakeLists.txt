@@ -5,21 +5,15 @@
 # dense-specific block (the grid buffer) alone.
 set(D ${ELAS_RTL_DIR}/dense)
 set(C ${ELAS_RTL_DIR}/common)
-set(ELAS_DENSE_RTL
-  ${C}/axil_slave.sv ${C}/axis_skid_buffer.sv ${C}/line_buffer.sv ${C}/window_regs.sv ${C}/census.sv
-  ${C}/dsp_alu48.sv ${C}/simd_add.sv ${C}/xor_full_adder.sv ${C}/popcount_array.sv ${C}/min_tree.sv ${C}/event_counter.sv
-  ${C}/delay_ram.sv ${C}/lr_check.sv ${C}/median3x3.sv
-  ${D}/dense_grid_buffer.sv ${D}/dense_cost.sv ${D}/dense_subpixel.sv ${D}/dense_median.sv
-  ${D}/dense_core.sv ${D}/elas_dense.sv)
+# ELAS_DENSE_RTL: rtl/dense/elas_dense.f (verif/CMakeLists.txt).
 
 add_library(elas_vdense STATIC ${CMAKE_CURRENT_SOURCE_DIR}/dense_models.cpp)
 target_link_libraries(elas_vdense PUBLIC elas_verif_common Threads::Threads)
 target_include_directories(elas_vdense PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_include_directories(elas_vdense SYSTEM PUBLIC ${VERILATOR_ROOT}/include ${VERILATOR_ROOT}/include/vltstd)
 elas_verilate(elas_vdense TOP elas_dense PREFIX Velas_dense64 SOURCES ${ELAS_DENSE_RTL}
-  ARGS -Wno-UNUSEDPARAM -GNumDisp=64 -GMaxWidth=512 -GMaxHeight=511 -GMaxGridCols=64)
-elas_verilate(elas_vdense TOP elas_dense PREFIX Velas_dense128 SOURCES ${ELAS_DENSE_RTL}
-  ARGS -Wno-UNUSEDPARAM)
+  ARGS -GNumDisp=64 -GMaxWidth=512 -GMaxHeight=511 -GMaxGridCols=64)
+elas_verilate(elas_vdense TOP elas_dense PREFIX Velas_dense128 SOURCES ${ELAS_DENSE_RTL})
 
 add_executable(elas_dense_tests test_elas_dense.cpp)
 target_link_libraries(elas_dense_tests PRIVATE elas_vdense elas_catch_main)

@@ -9,17 +9,13 @@ if(TARGET elas_vsupport AND TARGET elas_vdense)
   add_library(elas_simsoc STATIC ${ELAS_SIMSOC_SOURCES})
   target_link_libraries(elas_simsoc PUBLIC elas_driver elas_vsupport elas_vdense elas_verif_common)
 else()
-  file(GLOB ELAS_SOC_COMMON_RTL ${ELAS_RTL_DIR}/common/*.sv)
-  file(GLOB ELAS_SOC_SUPPORT_RTL ${ELAS_RTL_DIR}/support/*.sv)
-  file(GLOB ELAS_SOC_DENSE_RTL ${ELAS_RTL_DIR}/dense/*.sv)
-  list(FILTER ELAS_SOC_COMMON_RTL EXCLUDE REGEX "_pkg\\.sv$")  # elas_verilate adds the packages
   add_library(elas_simsoc STATIC ${ELAS_SIMSOC_SOURCES})
   target_link_libraries(elas_simsoc PUBLIC elas_driver elas_verif_common Threads::Threads)
   target_include_directories(elas_simsoc SYSTEM PUBLIC ${VERILATOR_ROOT}/include ${VERILATOR_ROOT}/include/vltstd)
-  elas_verilate(elas_simsoc TOP elas_support PREFIX Vsupport_small SOURCES ${ELAS_SOC_COMMON_RTL} ${ELAS_SOC_SUPPORT_RTL}
+  elas_verilate(elas_simsoc TOP elas_support PREFIX Vsupport_small SOURCES ${ELAS_SUPPORT_RTL}
     ARGS -GNumDisp=64 -GMaxWidth=128 -GMaxHeight=127)
-  elas_verilate(elas_simsoc TOP elas_dense PREFIX Vdense_small SOURCES ${ELAS_SOC_COMMON_RTL} ${ELAS_SOC_DENSE_RTL}
-    ARGS -Wno-UNUSEDPARAM -GNumDisp=64 -GMaxWidth=128 -GMaxHeight=127)
+  elas_verilate(elas_simsoc TOP elas_dense PREFIX Vdense_small SOURCES ${ELAS_DENSE_RTL}
+    ARGS -GNumDisp=64 -GMaxWidth=128 -GMaxHeight=127)
   target_compile_definitions(elas_simsoc PRIVATE ELAS_SOC_SUPPORT_MODEL=Vsupport_small ELAS_SOC_DENSE_MODEL=Vdense_small)
 endif()
 target_include_directories(elas_simsoc PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})

@@ -3,11 +3,7 @@
 # defaults (MaxWidth 2048), which elas-rtl-bench reuses (one compile).
 set(C ${ELAS_RTL_DIR}/common)
 set(S ${ELAS_RTL_DIR}/support)
-set(ELAS_SUPPORT_RTL
-  ${C}/axis_skid_buffer.sv ${C}/axil_slave.sv ${C}/line_buffer.sv ${C}/window_regs.sv ${C}/census.sv
-  ${C}/popcount.sv ${C}/min_tree.sv ${C}/second_min.sv ${C}/delay_ram.sv ${C}/lr_check.sv
-  ${C}/dsp_alu48.sv ${C}/simd_add.sv ${C}/xor_full_adder.sv ${C}/popcount_array.sv ${S}/support_matcher.sv ${S}/consistency_window.sv ${S}/redundancy_check.sv ${S}/record_packer.sv
-  ${S}/elas_support.sv)
+# ELAS_SUPPORT_RTL: rtl/support/elas_support.f (verif/CMakeLists.txt).
 
 add_library(elas_vsupport STATIC ${CMAKE_CURRENT_SOURCE_DIR}/support_models.cpp)
 target_link_libraries(elas_vsupport PUBLIC elas_verif_common Threads::Threads)
