@@ -8,7 +8,7 @@
 // loaded, or while the output skid buffer is full.
 //
 // Stages of centre p (k = steps after stage 0):
-//   3        census of L and R (line_buffer, window_regs, census)
+//   3        census of L and R (stereo_census)
 //   3..Sh    XOR with the D delayed right descriptors, popcount_array (Lp steps)
 //   Sh-1     grid mask read, prior (delayed through block RAM), dmax
 //   Se=Sh+1  penalised cost per lane (dense_cost)
@@ -67,10 +67,11 @@ module dense_core #(
   output logic                err_long_o,
   output logic                err_short_grid_o,
   output logic                err_long_grid_o,
-  output logic [CntWidth-1:0] cycles_o,
-  output logic [CntWidth-1:0] in_stalls_o,
-  output logic [CntWidth-1:0] out_stalls_o,
-  output logic [CntWidth-1:0] frames_o,
+  // frame counters (elas_ctrl counts): clear at go, one event per cycle
+  output logic                cnt_clear_o,
+  output logic                cycle_inc_o,
+  output logic                in_stall_inc_o,
+  output logic                out_stall_inc_o,
   output logic [CntWidth-1:0] points_o
 );
   // ---- derived parameters ------------------------------------------------
@@ -355,26 +356,10 @@ module dense_core #(
   end
 
   // ---- census of L and R -------------------------------------------------------
-  logic [DenseWindow*16-1:0] col_lr;
-  logic [DenseWindow*8-1:0]  col_l, col_r;
-  logic [DenseWindow*DenseWindow*8-1:0] win_l, win_r;
   logic [Bits-1:0] desc_l, desc_r;
-
-  line_buffer #(.DataWidth(16), .Rows(DenseWindow - 1), .Depth(MaxWidth)) u_lines (
-    .clk_i, .en_i(adv), .addr_i(XWidth'(in_x_q)), .data_i(pix[15:0]), .col_o(col_lr)
-  );
-  always_comb begin
-    for (int k = 0; k < DenseWindow; k++) begin
-      col_l[k*8 +: 8] = col_lr[k*16 +: 8];
-      col_r[k*8 +: 8] = col_lr[k*16 + 8 +: 8];
-    end
-  end
-  window_regs #(.DataWidth(8), .Rows(DenseWindow), .Cols(DenseWindow)) u_win_l (
-    .clk_i, .en_i(adv), .col_i(col_l), .win_o(win_l));
-  window_regs #(.DataWidth(8), .Rows(DenseWindow), .Cols(DenseWindow)) u_win_r (
-    .clk_i, .en_i(adv), .col_i(col_r), .win_o(win_r));
-  census #(.Window(DenseWindow)) u_census_l (.clk_i, .en_i(adv), .win_i(win_l), .desc_o(desc_l));
-  census #(.Window(DenseWindow)) u_census_r (.clk_i, .en_i(adv), .win_i(win_r), .desc_o(desc_r));
+  stereo_census #(.Window(DenseWindow), .Depth(MaxWidth)) u_census (
+    .clk_i, .en_i(adv), .addr_i(XWidth'(in_x_q)), .pix_l_i(pix[7:0]), .pix_r_i(pix[15:8]),
+    .desc_l_o(desc_l), .desc_r_o(desc_r));
 
   // ---- Hamming lanes: cR(p - d) for d = 1 .. D-1 from a shift register -------
   logic [(NumDisp-1)*Bits-1:0] rsh_q;
@@ -507,18 +492,14 @@ module dense_core #(
     end
   end
 
-  // Counters of the last frame (cleared at go) and of all frames.
-  event_counter #(.Width(CntWidth)) u_cycles (
-    .clk_i, .rst_ni, .clear_i(go), .inc_i(busy_q), .count_o(cycles_o));
-  event_counter #(.Width(CntWidth)) u_in_stalls (
-    .clk_i, .rst_ni, .clear_i(go), .inc_i(run_q && out_ok && !(pix_ok && grid_ok)), .count_o(in_stalls_o));
-  event_counter #(.Width(CntWidth)) u_out_stalls (
-    .clk_i, .rst_ni, .clear_i(go), .inc_i(busy_q && m_axis_disp_tvalid && !m_axis_disp_tready),
-    .count_o(out_stalls_o));
+  // Counter events of the last frame (elas_ctrl holds CYCLES, IN_STALLS,
+  // OUT_STALLS and FRAMES, counted from done_o); POINTS is counted here.
+  assign cnt_clear_o     = go;
+  assign cycle_inc_o     = busy_q;
+  assign in_stall_inc_o  = run_q && out_ok && !(pix_ok && grid_ok);
+  assign out_stall_inc_o = busy_q && m_axis_disp_tvalid && !m_axis_disp_tready;
   event_counter #(.Width(CntWidth)) u_points (
     .clk_i, .rst_ni, .clear_i(go), .inc_i(push && out_word != 16'hFFFF), .count_o(points_o));
-  event_counter #(.Width(CntWidth)) u_frames (
-    .clk_i, .rst_ni, .clear_i(1'b0), .inc_i(frame_end), .count_o(frames_o));
 
 `ifndef SYNTHESIS
   a_out_valid_held : assert property (@(posedge clk_i) disable iff (!rst_ni)

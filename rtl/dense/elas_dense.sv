@@ -1,6 +1,7 @@
 // elas_dense: the dense accelerator (SPEC §9, §10) — dense_core behind the
-// AXI4-Lite register map of elas_regmap_pkg (common block + dense block),
-// with a level interrupt irq_o = |(STATUS & IRQ_EN).
+// AXI4-Lite register map of elas_regmap_pkg: the common block (elas_ctrl:
+// ID .. POINTS, START queue, STATUS, the level interrupt irq_o =
+// |(STATUS & IRQ_EN), the frame counters) and the dense block here.
 //
 // Parameters: MaxWidth (power of two), MaxHeight, NumDisp (D), DenseWindow
 //             (odd, 3..9), MaxGridCols (cells per row the grid buffer
@@ -83,58 +84,38 @@ module elas_dense #(
     reward = 8'(r0 * DenseWindow * DenseWindow / 25);
   endfunction
 
-  // ---- register bus ----------------------------------------------------------
+  // ---- register block (common part: elas_ctrl) ---------------------------------
+  logic        rst_core_n, start, busy, done, err_config, err_short, err_long, err_short_grid, err_long_grid;
+  logic        cnt_clear, cycle_inc, in_stall_inc, out_stall_inc;
+  logic [31:0] points;
+  logic [15:0] width, height, disp_num;
   logic        wr;
   logic [7:0]  wr_addr, rd_addr;
   logic [31:0] wr_data, rd_data;
-  logic [3:0]  strb_unused;
-  logic        rd_unused;            // reads have no side effects
-  logic [15:0] wr_data_hi_unused;    // no register holds more than 16 bits
-  assign wr_data_hi_unused = wr_data[31:16];
+  logic [23:0] wr_data_hi_unused;    // no register here holds more than 8 bits
+  assign wr_data_hi_unused = wr_data[31:8];
 
-  axil_slave #(.AddrWidth(8)) u_axil (
+  elas_ctrl #(.CoreId(elas_regmap_pkg::ID_DENSE), .MaxWidth(MaxWidth), .MaxHeight(MaxHeight),
+              .NumDisp(NumDisp), .Window(DenseWindow), .ParamA(MaxGridCols), .ParamB(MaxPlaneRadius)) u_ctrl (
     .clk_i, .rst_ni, .s_axi_awaddr, .s_axi_awvalid, .s_axi_awready, .s_axi_wdata, .s_axi_wstrb,
     .s_axi_wvalid, .s_axi_wready, .s_axi_bresp, .s_axi_bvalid, .s_axi_bready, .s_axi_araddr,
-    .s_axi_arvalid, .s_axi_arready, .s_axi_rdata, .s_axi_rresp, .s_axi_rvalid, .s_axi_rready,
-    .wr_o(wr), .wr_addr_o(wr_addr), .wr_data_o(wr_data), .wr_strb_o(strb_unused),
-    .rd_o(rd_unused), .rd_addr_o(rd_addr), .rd_data_i(rd_data));
+    .s_axi_arvalid, .s_axi_arready, .s_axi_rdata, .s_axi_rresp, .s_axi_rvalid, .s_axi_rready, .irq_o,
+    .rst_core_no(rst_core_n), .reg_wr_o(wr), .reg_addr_o(wr_addr), .reg_wdata_o(wr_data),
+    .reg_raddr_o(rd_addr), .reg_rdata_i(rd_data),
+    .width_o(width), .height_o(height), .disp_num_o(disp_num),
+    .start_o(start), .busy_i(busy), .done_i(done), .err_config_i(err_config), .err_short_i(err_short),
+    .err_long_i(err_long), .err_short_grid_i(err_short_grid), .err_long_grid_i(err_long_grid),
+    .cnt_clear_i(cnt_clear), .cycle_inc_i(cycle_inc), .in_stall_inc_i(in_stall_inc),
+    .out_stall_inc_i(out_stall_inc), .points_i(points));
 
-  // CTRL bit 1 (SOFT_RESET): one cycle of synchronous reset for everything
-  // but the AXI4-Lite front end, so that a core stuck on a broken stream
-  // (a DMA halted mid-frame) can be recovered without a system reset; the
-  // write's own response still completes. Registers return to their reset
-  // values.
-  logic soft_rst_q, rst_core_n;
-  always_ff @(posedge clk_i) begin
-    if (!rst_ni) soft_rst_q <= 1'b0;
-    else         soft_rst_q <= wr && wr_addr == 8'(elas_regmap_pkg::REG_CTRL) && wr_data[1];
-  end
-  assign rst_core_n = rst_ni && !soft_rst_q;
-
-  logic [15:0] width_q, height_q, disp_num_q;
+  // ---- dense registers (0x080 ..) ----------------------------------------------
   logic [7:0]  grid_size_q, radius_q, pen_out_q, lr_thresh_q;
   logic        lr_en_q, subpixel_en_q;
   logic [7:0]  median_q;
   logic [63:0] pen_q;
-  logic [6:1]  status_q;
-  logic [6:0]  irq_en_q;
-  logic        start;
-
-  logic        busy, done, err_config, err_short, err_long, err_short_grid, err_long_grid;
-  logic [31:0] cycles, in_stalls, out_stalls, frames, points;
-  logic [6:1]  status_set;
-
-  // START while busy is queued (one deep) and taken when the frame ends.
-  logic start_req, start_pending_q;
-  assign start_req  = wr && wr_addr == 8'(elas_regmap_pkg::REG_CTRL) && wr_data[0];
-  assign start      = !busy && (start_req || start_pending_q);
-  assign status_set = {err_long_grid, err_short_grid, err_long, err_short, err_config, done};
 
   always_ff @(posedge clk_i) begin
     if (!rst_core_n) begin
-      width_q     <= '0;
-      height_q    <= '0;
-      disp_num_q  <= 16'(NumDisp);
       grid_size_q <= 8'd8;
       radius_q    <= 8'd4;
       lr_en_q     <= 1'b1;
@@ -143,58 +124,25 @@ module elas_dense #(
       median_q    <= 8'd3;
       pen_out_q   <= reward(0);
       for (int i = 0; i < 8; i++) pen_q[8*i +: 8] <= reward(0) - reward(i);
-      status_q    <= '0;
-      irq_en_q    <= '0;
-      start_pending_q <= 1'b0;
-    end else begin
-      if (start) start_pending_q <= 1'b0;
-      else if (start_req) start_pending_q <= 1'b1;
-      if (wr) begin
-        case (wr_addr)
-          8'(elas_regmap_pkg::REG_WIDTH):        width_q     <= wr_data[15:0];
-          8'(elas_regmap_pkg::REG_HEIGHT):       height_q    <= wr_data[15:0];
-          8'(elas_regmap_pkg::REG_DISP_NUM):     disp_num_q  <= wr_data[15:0];
-          8'(elas_regmap_pkg::REG_IRQ_EN):       irq_en_q    <= wr_data[6:0];
-          8'(elas_regmap_pkg::REG_GRID_SIZE):    grid_size_q <= wr_data[7:0];
-          8'(elas_regmap_pkg::REG_PLANE_RADIUS): radius_q    <= wr_data[7:0];
-          8'(elas_regmap_pkg::REG_PEN_OUT):      pen_out_q   <= wr_data[7:0];
-          8'(elas_regmap_pkg::REG_LR_EN):        lr_en_q     <= wr_data[0];
-          8'(elas_regmap_pkg::REG_LR_THRESH):    lr_thresh_q <= wr_data[7:0];
-          8'(elas_regmap_pkg::REG_SUBPIXEL_EN):  subpixel_en_q <= wr_data[0];
-          8'(elas_regmap_pkg::REG_MEDIAN):       median_q    <= wr_data[7:0];
-          default: ;
-        endcase
-        for (int i = 0; i < 8; i++)
-          if (wr_addr == 8'(elas_regmap_pkg::REG_PEN0 + 4 * i)) pen_q[8*i +: 8] <= wr_data[7:0];
-      end
-      // W1C; a new event in the same cycle wins.
-      status_q <= (status_q & ~((wr && wr_addr == 8'(elas_regmap_pkg::REG_STATUS)) ? wr_data[6:1] : 6'd0))
-                  | status_set;
+    end else if (wr) begin
+      case (wr_addr)
+        8'(elas_regmap_pkg::REG_GRID_SIZE):    grid_size_q <= wr_data[7:0];
+        8'(elas_regmap_pkg::REG_PLANE_RADIUS): radius_q    <= wr_data[7:0];
+        8'(elas_regmap_pkg::REG_PEN_OUT):      pen_out_q   <= wr_data[7:0];
+        8'(elas_regmap_pkg::REG_LR_EN):        lr_en_q     <= wr_data[0];
+        8'(elas_regmap_pkg::REG_LR_THRESH):    lr_thresh_q <= wr_data[7:0];
+        8'(elas_regmap_pkg::REG_SUBPIXEL_EN):  subpixel_en_q <= wr_data[0];
+        8'(elas_regmap_pkg::REG_MEDIAN):       median_q    <= wr_data[7:0];
+        default: ;
+      endcase
+      for (int i = 0; i < 8; i++)
+        if (wr_addr == 8'(elas_regmap_pkg::REG_PEN0 + 4 * i)) pen_q[8*i +: 8] <= wr_data[7:0];
     end
   end
 
   always_comb begin
     rd_data = '0;
     case (rd_addr)
-      8'(elas_regmap_pkg::REG_ID):           rd_data = elas_regmap_pkg::ID_DENSE;
-      8'(elas_regmap_pkg::REG_VERSION):      rd_data = elas_regmap_pkg::VERSION;
-      8'(elas_regmap_pkg::REG_MAX_WIDTH):    rd_data = MaxWidth;
-      8'(elas_regmap_pkg::REG_MAX_HEIGHT):   rd_data = MaxHeight;
-      8'(elas_regmap_pkg::REG_NUM_DISP):     rd_data = NumDisp;
-      8'(elas_regmap_pkg::REG_WINDOW):       rd_data = DenseWindow;
-      8'(elas_regmap_pkg::REG_PARAM_A):      rd_data = MaxGridCols;
-      8'(elas_regmap_pkg::REG_PARAM_B):      rd_data = MaxPlaneRadius;
-      8'(elas_regmap_pkg::REG_CTRL):         rd_data = 32'(start_pending_q);
-      8'(elas_regmap_pkg::REG_STATUS):       rd_data = 32'({status_q, busy});
-      8'(elas_regmap_pkg::REG_IRQ_EN):       rd_data = 32'(irq_en_q);
-      8'(elas_regmap_pkg::REG_WIDTH):        rd_data = 32'(width_q);
-      8'(elas_regmap_pkg::REG_HEIGHT):       rd_data = 32'(height_q);
-      8'(elas_regmap_pkg::REG_DISP_NUM):     rd_data = 32'(disp_num_q);
-      8'(elas_regmap_pkg::REG_CYCLES):       rd_data = cycles;
-      8'(elas_regmap_pkg::REG_IN_STALLS):    rd_data = in_stalls;
-      8'(elas_regmap_pkg::REG_OUT_STALLS):   rd_data = out_stalls;
-      8'(elas_regmap_pkg::REG_FRAMES):       rd_data = frames;
-      8'(elas_regmap_pkg::REG_POINTS):       rd_data = points;
       8'(elas_regmap_pkg::REG_GRID_SIZE):    rd_data = 32'(grid_size_q);
       8'(elas_regmap_pkg::REG_PLANE_RADIUS): rd_data = 32'(radius_q);
       8'(elas_regmap_pkg::REG_PEN_OUT):      rd_data = 32'(pen_out_q);
@@ -209,18 +157,11 @@ module elas_dense #(
     endcase
   end
 
-  logic irq_q;
-  always_ff @(posedge clk_i) begin
-    if (!rst_core_n) irq_q <= 1'b0;
-    else         irq_q <= |({status_q, busy} & irq_en_q);
-  end
-  assign irq_o = irq_q;
-
   // ---- core --------------------------------------------------------------------
   dense_core #(.MaxWidth(MaxWidth), .MaxHeight(MaxHeight), .NumDisp(NumDisp), .DenseWindow(DenseWindow),
                .MaxGridCols(MaxGridCols), .MaxPlaneRadius(MaxPlaneRadius)) u_core (
     .clk_i, .rst_ni(rst_core_n),
-    .start_i(start), .width_i(width_q), .height_i(height_q), .disp_num_i(disp_num_q),
+    .start_i(start), .width_i(width), .height_i(height), .disp_num_i(disp_num),
     .grid_size_i(grid_size_q), .plane_radius_i(radius_q), .pen_i(pen_q), .pen_out_i(pen_out_q),
     .lr_en_i(lr_en_q), .lr_thresh_i(lr_thresh_q), .subpixel_en_i(subpixel_en_q), .median_i(median_q),
     .s_axis_pix_tvalid, .s_axis_pix_tready, .s_axis_pix_tdata, .s_axis_pix_tlast,
@@ -228,6 +169,7 @@ module elas_dense #(
     .m_axis_disp_tvalid, .m_axis_disp_tready, .m_axis_disp_tdata, .m_axis_disp_tlast,
     .busy_o(busy), .done_o(done), .err_config_o(err_config), .err_short_o(err_short), .err_long_o(err_long),
     .err_short_grid_o(err_short_grid), .err_long_grid_o(err_long_grid),
-    .cycles_o(cycles), .in_stalls_o(in_stalls), .out_stalls_o(out_stalls), .frames_o(frames), .points_o(points)
+    .cnt_clear_o(cnt_clear), .cycle_inc_o(cycle_inc), .in_stall_inc_o(in_stall_inc),
+    .out_stall_inc_o(out_stall_inc), .points_o(points)
   );
 endmodule

@@ -3,9 +3,12 @@
 ../common/elas_regmap_pkg.sv
 ../common/axis_skid_buffer.sv
 ../common/axil_slave.sv
+../common/event_counter.sv
+../common/elas_ctrl.sv
 ../common/line_buffer.sv
 ../common/window_regs.sv
 ../common/census.sv
+../common/stereo_census.sv
 ../common/popcount.sv
 ../common/min_tree.sv
 ../common/second_min.sv
@@ -19,4 +22,5 @@ support_matcher.sv
 consistency_window.sv
 redundancy_check.sv
 record_packer.sv
+support_core.sv
 elas_support.sv

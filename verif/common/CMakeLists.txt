@@ -8,12 +8,10 @@ set_source_files_properties(test_common_blocks.cpp test_lr_check.cpp PROPERTIES 
 set(C ${ELAS_RTL_DIR}/common)
 elas_verilate(elas_verif_common_tests TOP axis_skid_buffer PREFIX Vskid
   SOURCES ${C}/axis_skid_buffer.sv ARGS -GDataWidth=33)
-elas_verilate(elas_verif_common_tests TOP tb_census_pipe PREFIX Vcensus9
-  SOURCES ${C}/line_buffer.sv ${C}/window_regs.sv ${C}/census.sv ${CMAKE_CURRENT_SOURCE_DIR}/tb_census_pipe.sv
-  ARGS -GWindow=9 -GDepth=64)
-elas_verilate(elas_verif_common_tests TOP tb_census_pipe PREFIX Vcensus5
-  SOURCES ${C}/line_buffer.sv ${C}/window_regs.sv ${C}/census.sv ${CMAKE_CURRENT_SOURCE_DIR}/tb_census_pipe.sv
-  ARGS -GWindow=5 -GDepth=32)
+elas_verilate(elas_verif_common_tests TOP stereo_census PREFIX Vstereo_census9
+  SOURCES ${C}/line_buffer.sv ${C}/window_regs.sv ${C}/census.sv ${C}/stereo_census.sv ARGS -GWindow=9 -GDepth=64)
+elas_verilate(elas_verif_common_tests TOP stereo_census PREFIX Vstereo_census5
+  SOURCES ${C}/line_buffer.sv ${C}/window_regs.sv ${C}/census.sv ${C}/stereo_census.sv ARGS -GWindow=5 -GDepth=32)
 elas_verilate(elas_verif_common_tests TOP popcount PREFIX Vpopcount80
   SOURCES ${C}/popcount.sv ARGS -GWidth=80 -GAddLevels=2 -GUserWidth=16)
 elas_verilate(elas_verif_common_tests TOP popcount PREFIX Vpopcount24

@@ -9,8 +9,6 @@
 #include <vector>
 
 #include "Vaxil_regs.h"
-#include "Vcensus5.h"
-#include "Vcensus9.h"
 #include "Vmin_tree100.h"
 #include "Vpopcount24.h"
 #include "Vpopcount80.h"
@@ -19,6 +17,8 @@
 #include "Vpopcount_array80.h"
 #include "Vsecond_min.h"
 #include "Vskid.h"
+#include "Vstereo_census5.h"
+#include "Vstereo_census9.h"
 #include "axil.hpp"
 #include "axis.hpp"
 #include "elas/census.hpp"
@@ -56,37 +56,46 @@ TEST_CASE("axis_skid_buffer passes every beat in order under random gaps and bac
 
 namespace {
 
+// stereo_census against census_transform of both views: different random
+// images for L and R (few grey levels: many equal neighbours, which must
+// give 0 bits), random en_i gaps, every interior centre of both views.
 template <class M, class DescFn>
-void census_stream_test(int window, int depth, int width, int height, std::uint64_t seed, DescFn desc_of) {
+void stereo_census_test(int window, int width, int height, std::uint64_t seed, DescFn desc_of) {
   std::mt19937 rng(static_cast<unsigned>(seed));
-  elas::ImageU8 img(width, height);
-  // Few grey levels: many equal neighbours, which must give 0 bits.
-  for (auto& p : img.px) p = static_cast<std::uint8_t>(rng() % 2 ? rng() % 4 : rng() % 256);
-  const elas::CensusImage ref = elas::census_transform(img, window);
+  elas::ImageU8 left(width, height), right(width, height);
+  for (auto* img : {&left, &right})
+    for (auto& p : img->px) p = static_cast<std::uint8_t>(rng() % 2 ? rng() % 4 : rng() % 256);
+  const elas::CensusImage ref_l = elas::census_transform(left, window);
+  const elas::CensusImage ref_r = elas::census_transform(right, window);
   M m;
   Sim<M> sim(m);
   const int r = (window - 1) / 2;
-  std::vector<std::vector<std::uint64_t>> out;
+  constexpr int kLatency = 3;
+  std::vector<std::pair<std::vector<std::uint64_t>, std::vector<std::uint64_t>>> out;
   std::bernoulli_distribution stall(0.2);
   const int n = width * height;
-  for (int t = 0; t < n + 2;) {
+  for (int t = 0; t < n + kLatency - 1;) {
     const bool en = !stall(rng);
     m.en_i = en;
-    m.x_i = static_cast<std::remove_reference_t<decltype(m.x_i)>>(t < n ? t % width : 0);
-    m.pix_i = t < n ? img.px[static_cast<std::size_t>(t)] : 0;
+    m.addr_i = static_cast<std::remove_reference_t<decltype(m.addr_i)>>(t < n ? t % width : 0);
+    m.pix_l_i = t < n ? left.px[static_cast<std::size_t>(t)] : 0;
+    m.pix_r_i = t < n ? right.px[static_cast<std::size_t>(t)] : 0;
     sim.step();
     if (en) {
-      out.push_back(desc_of(m));
+      out.push_back({desc_of(m, true), desc_of(m, false)});
       ++t;
     }
   }
-  (void)depth;
   int checked = 0;
   for (int p = 0; p < n; ++p) {
     const int x = p % width, y = p / width, xc = x - r, yc = y - r;
-    if (!ref.interior(xc, yc)) continue;
-    const std::vector<std::uint64_t>& got = out[static_cast<std::size_t>(p + 2)];
-    for (int w = 0; w < ref.words(); ++w) REQUIRE(got[static_cast<std::size_t>(w)] == ref.at(xc, yc)[w]);
+    if (!ref_l.interior(xc, yc)) continue;
+    const auto& got = out[static_cast<std::size_t>(p + kLatency - 1)];
+    for (int w = 0; w < ref_l.words(); ++w) {
+      INFO("centre (" << xc << ", " << yc << ") word " << w);
+      REQUIRE(got.first[static_cast<std::size_t>(w)] == ref_l.at(xc, yc)[w]);
+      REQUIRE(got.second[static_cast<std::size_t>(w)] == ref_r.at(xc, yc)[w]);
+    }
     ++checked;
   }
   REQUIRE(checked == (width - 2 * r) * (height - 2 * r));
@@ -94,18 +103,22 @@ void census_stream_test(int window, int depth, int width, int height, std::uint6
 
 }  // namespace
 
-TEST_CASE("line_buffer + window_regs + census match census_transform (Ws = 9)", "[common][census]") {
+TEST_CASE("stereo_census matches census_transform of L and R (Ws = 9)", "[common][census]") {
   for (auto [w, h] : {std::pair{9, 9}, {17, 12}, {64, 20}, {33, 15}}) {
-    census_stream_test<Vcensus9>(9, 64, w, h, static_cast<std::uint64_t>(w * 100 + h), [](Vcensus9& m) {
-      return std::vector<std::uint64_t>{get_bits(m.desc_o, 0, 64), get_bits(m.desc_o, 64, 16)};
-    });
+    stereo_census_test<Vstereo_census9>(9, w, h, static_cast<std::uint64_t>(w * 100 + h),
+                                        [](Vstereo_census9& m, bool left) {
+                                          const auto& d = left ? m.desc_l_o : m.desc_r_o;
+                                          return std::vector<std::uint64_t>{get_bits(d, 0, 64), get_bits(d, 64, 16)};
+                                        });
   }
 }
 
-TEST_CASE("line_buffer + window_regs + census match census_transform (Wd = 5)", "[common][census]") {
+TEST_CASE("stereo_census matches census_transform of L and R (Wd = 5)", "[common][census]") {
   for (auto [w, h] : {std::pair{5, 5}, {32, 9}, {19, 14}}) {
-    census_stream_test<Vcensus5>(5, 32, w, h, static_cast<std::uint64_t>(w * 7 + h),
-                                 [](Vcensus5& m) { return std::vector<std::uint64_t>{m.desc_o}; });
+    stereo_census_test<Vstereo_census5>(5, w, h, static_cast<std::uint64_t>(w * 7 + h),
+                                        [](Vstereo_census5& m, bool left) {
+                                          return std::vector<std::uint64_t>{left ? m.desc_l_o : m.desc_r_o};
+                                        });
   }
 }
 
