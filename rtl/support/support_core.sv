@@ -77,7 +77,9 @@ module support_core #(
   localparam int unsigned YOff   = 32;            // > Rs + Q + 1
   localparam int unsigned AW     = $clog2(MaxWidth);
   localparam int unsigned DistW  = $clog2(RedunDistMax + 1);
-  localparam int unsigned PurgeSteps = 64 + NumDisp;  // > pipeline depth (D + 19 for Ws 9)
+  // > pipeline depth: census 3 + support_matcher D + 10 (Ws 9) +
+  // consistency_window 7 + redundancy_check 3 = D + 23.
+  localparam int unsigned PurgeSteps = 64 + NumDisp;
   localparam int unsigned PurgeW = $clog2(PurgeSteps);
   localparam int unsigned LiveX  = Q + Rs - 1;    // head x of the last centre
   localparam int unsigned WMin   = (SupportWindow > Q + Rs) ? SupportWindow : Q + Rs;
