@@ -17,7 +17,11 @@
 #   rtl/common/popcount_array.sv, LUT6 pairs (or DSP XOR) and SIMD DSP
 #     stages in synthesis, per-lane word operations in simulation: 3 lanes
 #     of 80 and of 24 bits (every field packing case: fields straddle DSP
-#     slices), SAT over latency + 2 cycles.
+#     slices), SAT over latency + 2 cycles;
+#   rtl/common/popcount_split.sv, the two popcount_array structures side by
+#     side with the LUT lanes' delay in synthesis, the two behavioural
+#     models in simulation: 3 lanes of 24 bits, one in LUTs, and 2 lanes both in LUTs, SAT
+#     over latency + 2 cycles.
 # Yosys defines SYNTHESIS by default: -nosynthesis reads the behavioural one.
 # Usage: scripts/check-primitives-equiv.sh [--quick]   (exit 0 = all equivalent)
 #   --quick skips the 80-bit popcount_array proof (minutes; run by
@@ -63,5 +67,8 @@ check simd_add "$sa" 4 "-chparam Fields 17 -chparam Width 3 -chparam InReg 1" "s
 pa="$c/dsp_alu48.sv $c/simd_add.sv $c/xor_full_adder.sv $c/popcount_array.sv"
 check popcount_array "$pa" 6 "-chparam Lanes 3 -chparam Width 24 -chparam UserWidth 1" "popcount_array 3 x 24 bits (6 cycles)"
 check popcount_array "$pa" 8 "-chparam Lanes 3 -chparam Width 24 -chparam UserWidth 1 -chparam DspXor 1" "popcount_array DspXor 3 x 24 bits (8 cycles)"
+ps="$pa $c/popcount_split.sv"
+check popcount_split "$ps" 8 "-chparam Lanes 3 -chparam Width 24 -chparam LutLanes 1" "popcount_split 3 x 24 bits, 1 LUT lane (8 cycles)"
+check popcount_split "$ps" 8 "-chparam Lanes 2 -chparam Width 24 -chparam LutLanes 2" "popcount_split 2 x 24 bits, all LUT lanes (8 cycles)"
 [[ "${1:-}" == --quick ]] && exit 0
 check popcount_array "$pa" 8 "-chparam Lanes 3 -chparam Width 80 -chparam UserWidth 1" "popcount_array 3 x 80 bits (8 cycles)"

@@ -28,6 +28,7 @@ module dense_core #(
   parameter int unsigned DenseWindow    = 5,
   parameter int unsigned MaxGridCols    = MaxWidth / 4,
   parameter int unsigned MaxPlaneRadius = 7,
+  parameter int unsigned LutLanes       = 0,   // popcount_split: lanes with LUT level A
   parameter int unsigned DispWidth      = $clog2(NumDisp),
   parameter int unsigned CntWidth       = 32
 ) (
@@ -84,7 +85,7 @@ module dense_core #(
   localparam int unsigned PosWidth  = 14;                       // signed centre position
   localparam int unsigned ColWidth  = $clog2(MaxGridCols);
   localparam int unsigned RowWidth  = 12;
-  // popcount_array latency with DspXor: 1 + clog2(Bits)
+  // popcount_split latency (any LutLanes): 1 + clog2(Bits)
   localparam int unsigned Lp        = 1 + $clog2(Bits);
   localparam int unsigned Sh        = 3 + Lp;
   localparam int unsigned Lt        = $clog2(NumDisp);            // min_tree, 1 level per stage
@@ -384,9 +385,10 @@ module dense_core #(
 
   logic [NumDisp*HamWidth-1:0] ham;
   logic                        ham_user_unused;
-  // All in DSP slices (XOR and adder tree): the dense core's LUTs go to the
-  // penalties, the argmin and the left-right check.
-  popcount_array #(.Lanes(NumDisp), .Width(Bits), .UserWidth(1), .DspXor(1'b1)) u_pc (
+  // XOR and adder tree in DSP slices (the dense core's LUTs go to the
+  // penalties, the argmin and the left-right check), but for the first
+  // LutLanes lanes, whose first adder level is in LUTs (fewer DSP slices).
+  popcount_split #(.Lanes(NumDisp), .Width(Bits), .UserWidth(1), .LutLanes(LutLanes)) u_pc (
     .clk_i, .en_i(adv), .a_i({NumDisp{desc_l}}), .b_i({rsh_q, desc_r}), .user_i(1'b0), .count_o(ham),
     .user_o(ham_user_unused));
 

@@ -10,6 +10,7 @@
 ../common/simd_add.sv
 ../common/xor_full_adder.sv
 ../common/popcount_array.sv
+../common/popcount_split.sv
 ../common/min_tree.sv
 ../common/event_counter.sv
 ../common/delay_ram.sv

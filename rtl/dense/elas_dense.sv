@@ -4,7 +4,10 @@
 //
 // Parameters: MaxWidth (power of two), MaxHeight, NumDisp (D), DenseWindow
 //             (odd, 3..9), MaxGridCols (cells per row the grid buffer
-//             holds), MaxPlaneRadius (<= 7).
+//             holds), MaxPlaneRadius (<= 7), LutLanes (0..NumDisp: Hamming
+//             lanes whose first adder level is in LUTs instead of DSP
+//             slices, the DSP/LUT trade-off of popcount_split; 0 = all in
+//             DSP slices; docs/hardware-resources.md says which builds fit).
 // Registers hold 16 bits (WIDTH, HEIGHT, DISP_NUM), 1 bit (LR_EN,
 // SUBPIXEL_EN) or 8 bits (the others);
 // higher bits of a write are ignored and read back as 0. docs/registers.md.
@@ -14,7 +17,8 @@ module elas_dense #(
   parameter int unsigned NumDisp        = 128,
   parameter int unsigned DenseWindow    = 5,
   parameter int unsigned MaxGridCols    = MaxWidth / 4,
-  parameter int unsigned MaxPlaneRadius = 7
+  parameter int unsigned MaxPlaneRadius = 7,
+  parameter int unsigned LutLanes       = 0
 ) (
   input  logic        clk_i,
   input  logic        rst_ni,
@@ -64,6 +68,9 @@ module elas_dense #(
   end
   if (MaxPlaneRadius > 7) begin : g_bad_plane_radius
     $error("elas_dense: MaxPlaneRadius must be 0..7 (PLANE_RADIUS is 3 bits in the core)");
+  end
+  if (LutLanes > NumDisp) begin : g_bad_lut_lanes
+    $error("elas_dense: LutLanes must be 0..NumDisp");
   end
   if (MaxGridCols < 1) begin : g_bad_grid_cols
     $error("elas_dense: MaxGridCols must be >= 1");
@@ -218,7 +225,7 @@ module elas_dense #(
 
   // ---- core --------------------------------------------------------------------
   dense_core #(.MaxWidth(MaxWidth), .MaxHeight(MaxHeight), .NumDisp(NumDisp), .DenseWindow(DenseWindow),
-               .MaxGridCols(MaxGridCols), .MaxPlaneRadius(MaxPlaneRadius)) u_core (
+               .MaxGridCols(MaxGridCols), .MaxPlaneRadius(MaxPlaneRadius), .LutLanes(LutLanes)) u_core (
     .clk_i, .rst_ni(rst_core_n),
     .start_i(start), .width_i(width_q), .height_i(height_q), .disp_num_i(disp_num_q),
     .grid_size_i(grid_size_q), .plane_radius_i(radius_q), .pen_i(pen_q), .pen_out_i(pen_out_q),

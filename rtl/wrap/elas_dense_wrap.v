@@ -16,7 +16,8 @@ module elas_dense_wrap #(
   parameter integer NumDisp        = 128,
   parameter integer DenseWindow    = 5,
   parameter integer MaxGridCols    = MaxWidth / 4,
-  parameter integer MaxPlaneRadius = 7
+  parameter integer MaxPlaneRadius = 7,
+  parameter integer LutLanes       = 0
 ) (
   (* X_INTERFACE_INFO = "xilinx.com:signal:clock:1.0 clk_i CLK" *)
   (* X_INTERFACE_PARAMETER = "XIL_INTERFACENAME clk_i, ASSOCIATED_BUSIF s_axi:s_axis_pix:s_axis_grid:m_axis_disp, ASSOCIATED_RESET rst_ni, FREQ_HZ 200000000" *)
@@ -98,7 +99,7 @@ module elas_dense_wrap #(
 
   elas_dense #(
     .MaxWidth(MaxWidth), .MaxHeight(MaxHeight), .NumDisp(NumDisp), .DenseWindow(DenseWindow),
-    .MaxGridCols(MaxGridCols), .MaxPlaneRadius(MaxPlaneRadius)
+    .MaxGridCols(MaxGridCols), .MaxPlaneRadius(MaxPlaneRadius), .LutLanes(LutLanes)
   ) u_core (
     .clk_i(clk_i), .rst_ni(rst_ni),
     .s_axi_awaddr(s_axi_awaddr), .s_axi_awvalid(s_axi_awvalid), .s_axi_awready(s_axi_awready),

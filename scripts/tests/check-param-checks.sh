@@ -24,6 +24,7 @@ CASES=(
   "elas_dense   MaxWidth      3000 MaxWidth must be a power of two"
   "elas_dense   NumDisp       272  NumDisp must be 16..256"
   "elas_dense   MaxPlaneRadius 8   MaxPlaneRadius must be 0..7"
+  "elas_dense   LutLanes      129  LutLanes must be 0..NumDisp"
 )
 
 verilator_run() {  # top, [param value]
