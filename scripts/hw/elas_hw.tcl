@@ -19,6 +19,7 @@ namespace eval elas_hw {
     num_disp       128             num_disp   "synthesis D of both cores"
     support_window 9               support_w  "support census window Ws"
     dense_window   5               dense_w    "dense census window Wd"
+    dense_lut_lanes auto           lut_lanes  "dense Hamming lanes with their first adder level in LUTs instead of DSP slices (elas_dense LutLanes): auto (0 when the all-DSP build fits the XC7Z045's 900 DSP48E1, else 3/4 of D) or 0..D"
     max_width      2048            max_width  "MaxWidth of both cores (power of two)"
     max_height     2047            max_height "MaxHeight of both cores"
     pairs          1               pairs      "accelerator pairs (support + dense + 3 DMAs each): 1 or 2"
@@ -66,6 +67,10 @@ proc elas_hw::check_max_width {v} {
   if {$v & ($v - 1)} { error "option -max_width: $v is not a power of two" }
   return $v
 }
+proc elas_hw::check_lut_lanes {v} {
+  if {$v eq "auto"} { return $v }
+  return [int_in dense_lut_lanes $v 0 256]
+}
 proc elas_hw::check_max_height {v} { return [int_in max_height $v 16 4095] }
 proc elas_hw::check_pairs {v} {
   if {$v ne "1" && $v ne "2"} { error "option -pairs: '$v' is not 1 or 2" }
@@ -112,7 +117,21 @@ proc elas_hw::parse_options {argv} {
   # the cores' own limits (SPEC §2, docs/registers.md START checks)
   set ws [dict get $p support_window]
   if {[dict get $p max_height] < $ws} { error "option -max_height: below the support window $ws" }
+  set d [dict get $p num_disp]
+  if {[dict get $p dense_lut_lanes] eq "auto"} {
+    dict set p dense_lut_lanes [expr {[dsp_estimate [dict get $p pairs] $d 0] <= 900 ? 0 : 3 * $d / 4}]
+  } elseif {[dict get $p dense_lut_lanes] > $d} {
+    error "option -dense_lut_lanes: [dict get $p dense_lut_lanes] is above -num_disp $d"
+  }
   return $p
+}
+
+# DSP48E1 of a build from the Yosys estimates at Ws 9, Wd 5
+# (docs/hardware-resources.md): per pair 299 (support) + 278 (dense) at
+# D = 128, linear in D, less about 1.43 per dense lane whose first adder
+# level is in LUTs (lut_lanes).
+proc elas_hw::dsp_estimate {pairs num_disp lut_lanes} {
+  return [expr {round($pairs * (577.0 * $num_disp / 128 - 1.43 * $lut_lanes))}]
 }
 
 # Derived synthesis parameters of each core, the module parameter names of
@@ -124,7 +143,8 @@ proc elas_hw::core_params {p kind} {
     return [concat $common [list SupportWindow [dict get $p support_window] InconWin 4 RedunDistMax 8]]
   }
   return [concat $common [list DenseWindow [dict get $p dense_window] \
-                               MaxGridCols [expr {[dict get $p max_width] / 4}] MaxPlaneRadius 7]]
+                               MaxGridCols [expr {[dict get $p max_width] / 4}] MaxPlaneRadius 7 \
+                               LutLanes [dict get $p dense_lut_lanes]]]
 }
 proc elas_hw::clock_hz {p} { return [expr {round([dict get $p clock_mhz] * 1e6)}] }
 

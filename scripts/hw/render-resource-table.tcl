@@ -1,7 +1,11 @@
 # Renders the Yosys estimates of scripts/hw/resource-table.sh as the
 # markdown table docs/hardware-resources.md.
-# Usage: tclsh render-resource-table.tcl DIR DOC D core:window...
-#   reads DIR/<core>_w<window>/elas_<core>.json (scripts/synth-estimate.sh)
+# Usage: tclsh render-resource-table.tcl DIR DOC D config...
+#   config core:window (the window sweep at D) reads
+#   DIR/<core>_w<window>/elas_<core>.json; core:window:D2:lanes (a build at
+#   another NumDisp or elas_dense LutLanes) reads
+#   DIR/<core>_w<window>_d<D2>_l<lanes>/elas_<core>.json
+#   (scripts/synth-estimate.sh). The builds below are summed from these.
 source [file join [file dirname [info script]] .. tests json.tcl]
 
 lassign $argv dir doc d
@@ -19,6 +23,7 @@ set lines [list \
   "compare with Vivado's reports and with the paper's Table I." "" \
   "| core | window | census bits | LUT | LUT % | FF | BRAM | DSP | DSP % | LUTRAM | SRL | depth | Yosys s |" \
   "|---|---|---|---|---|---|---|---|---|---|---|---|---|"]
+set build_lines {}
 
 proc thousands {n} {
   set s ""
@@ -28,17 +33,25 @@ proc thousands {n} {
 }
 proc fmt_g {x} { return [expr {$x == int($x) ? int($x) : $x}] }
 
+# key (core:window or core:window:D:lanes) -> estimate
+set est {}
 set pair {}
 foreach c $configs {
-  lassign [split $c :] core w
-  set path [file join $dir ${core}_w$w elas_$core.json]
+  lassign [split $c :] core w d2 lanes
+  set sub [expr {$d2 eq "" ? "${core}_w$w" : "${core}_w${w}_d${d2}_l$lanes"}]
+  set path [file join $dir $sub elas_$core.json]
   if {![file isfile $path]} { puts stderr "resource-table: $path missing (run without --table-only first)"; exit 1 }
   set r [json::read_file $path]
+  dict set est $c $r
   set bram [fmt_g [expr {[dict get $r ramb36] + [dict get $r ramb18] / 2.0}]]
-  set cells [list elas_$core ${w}x$w [expr {$w * $w - 1}] [thousands [dict get $r lut]] \
-    [format %.2f [expr {100.0 * [dict get $r lut] / 218600}]] [thousands [dict get $r ff]] $bram [dict get $r dsp] \
-    [format %.1f [expr {100.0 * [dict get $r dsp] / 900}]] [dict get $r lutram] [dict get $r srl] \
-    [dict get $r depth] [dict get $r yosys_seconds]]
+  set lut [list [thousands [dict get $r lut]] [format %.2f [expr {100.0 * [dict get $r lut] / 218600}]] \
+    [thousands [dict get $r ff]] $bram [dict get $r dsp] [format %.1f [expr {100.0 * [dict get $r dsp] / 900}]]]
+  if {$d2 ne ""} {
+    lappend build_lines "| [join [concat [list elas_$core ${w}x$w $d2 $lanes] $lut [list [dict get $r depth] [dict get $r yosys_seconds]]] { | }] |"
+    continue
+  }
+  set cells [concat [list elas_$core ${w}x$w [expr {$w * $w - 1}]] $lut \
+    [list [dict get $r lutram] [dict get $r srl] [dict get $r depth] [dict get $r yosys_seconds]]]
   if {$w == [dict get $default $core]} {
     set bold {}
     foreach x $cells { lappend bold "**$x**" }
@@ -50,9 +63,41 @@ foreach c $configs {
 if {[dict size $pair] == 2} {
   set lut [expr {[dict get $pair support lut] + [dict get $pair dense lut]}]
   set dsp [expr {[dict get $pair support dsp] + [dict get $pair dense dsp]}]
-  lappend lines "" [format "One pair at the shipped windows: %s LUT (%.1f %%), %d DSP (%.1f %%); two pairs (the dual build): %s LUT (%.1f %%), %d DSP (%.1f %%), before the DMAs and interconnects." \
+  lappend lines "" [format "One pair at the shipped windows: %s LUT (%.1f %%), %d DSP (%.1f %%); two such pairs: %s LUT (%.1f %%), %d DSP (%.1f %%), before the DMAs and interconnects." \
     [thousands $lut] [expr {100.0 * $lut / 218600}] $dsp [expr {100.0 * $dsp / 900}] \
     [thousands [expr {2 * $lut}]] [expr {200.0 * $lut / 218600}] [expr {2 * $dsp}] [expr {200.0 * $dsp / 900}]]
+}
+if {[llength $build_lines]} {
+  lappend lines "" "## Builds at other NumDisp and LutLanes" "" \
+    "LutLanes (elas_dense): Hamming lanes whose first adder level is in LUT full adders" \
+    "instead of DSP slices (rtl/common/popcount_split.sv); the Vivado flow's" \
+    "`-dense_lut_lanes auto` picks 0 when the all-DSP build fits, else 3/4 of D." "" \
+    "| core | window | D | LutLanes | LUT | LUT % | FF | BRAM | DSP | DSP % | depth | Yosys s |" \
+    "|---|---|---|---|---|---|---|---|---|---|---|---|"
+  set lines [concat $lines $build_lines]
+}
+# name, pairs, support estimate, dense estimate; listed when both are there.
+# A build fits with at most 900 DSP48E1; the dual build also keeps to 25 %
+# of the LUTs (the paper's dual HLS system used 56.8 %).
+set builds [list \
+  "one pair, D = $d, LutLanes 0 (the defaults)" 1 support:9 dense:5 \
+  "two pairs (the dual build), D = 128, LutLanes 96" 2 support:9 dense:5:128:96 \
+  "one pair, D = 256, LutLanes 192" 1 support:9:256:0 dense:5:256:192]
+set fit_lines {}
+foreach {name n s dn} $builds {
+  if {![dict exists $est $s] || ![dict exists $est $dn]} continue
+  set lut [expr {$n * ([dict get $est $s lut] + [dict get $est $dn lut])}]
+  set dsp [expr {$n * ([dict get $est $s dsp] + [dict get $est $dn dsp])}]
+  set lpct [expr {100.0 * $lut / 218600}]
+  set ok [expr {$dsp <= 900 && ($n == 1 || $lpct <= 25.0)}]
+  lappend fit_lines [format "| %s | %s | %.1f | %d | %.1f | %s |" $name [thousands $lut] $lpct $dsp \
+    [expr {100.0 * $dsp / 900}] [expr {$ok ? "yes" : "no"}]]
+}
+if {[llength $fit_lines]} {
+  lappend lines "" "## Which builds fit the XC7Z045" "" \
+    "Sums of the rows above, before the DMAs and interconnects (no DSP48E1)." "" \
+    "| build | LUT | LUT % | DSP | DSP % | fits |" "|---|---|---|---|---|---|"
+  set lines [concat $lines $fit_lines]
 }
 set f [open $doc w]
 puts $f [join $lines \n]

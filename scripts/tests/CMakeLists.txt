@@ -24,6 +24,12 @@ elas_hw_test(vivado_stub.two_pairs_board_options TOOLS tclsh
 elas_hw_test(vivado_stub.one_pair_window13 TOOLS tclsh
   COMMAND tclsh ${T}/run-vivado-stub.tcl -- -out ${W}/vivado_w13 -flow impl -support_window 13
           -dense_window 3 -num_disp 256 -board none)
+# The dual build at D = 128: -dense_lut_lanes auto resolves to 96 lanes
+# (3/4 of D), which fits 900 DSP48E1 (docs/hardware-resources.md).
+elas_hw_test(vivado_stub.two_pairs_d128_lut_lanes TOOLS tclsh
+  COMMAND tclsh ${T}/run-vivado-stub.tcl -- -out ${W}/vivado_dual -pairs 2 -flow ooc)
+elas_hw_test(vivado_stub.dual_lut_lanes_auto TOOLS tclsh
+  COMMAND tclsh ${T}/check-lut-lanes.tcl)
 elas_hw_test(vivado_mutations TOOLS tclsh COMMAND tclsh ${T}/mutations.tcl ${W}/mutations)
 
 # The committed defaults are what scripts/hw/elas_hw.tcl generates.

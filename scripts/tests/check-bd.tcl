@@ -243,6 +243,9 @@ proc check_bd::run {build_args} {
       if {[dict exists $cells elas_dense$k] && [cellprop elas_dense$k MaxGridCols] != [dict get $p max_width] / 4} {
         lappend errs "elas_dense$k MaxGridCols [cellprop elas_dense$k MaxGridCols] is not MaxWidth/4"
       }
+      if {[dict exists $cells elas_dense$k] && [cellprop elas_dense$k LutLanes] != [dict get $p dense_lut_lanes]} {
+        lappend errs "elas_dense$k CONFIG.LutLanes [cellprop elas_dense$k LutLanes], -dense_lut_lanes [dict get $p dense_lut_lanes]"
+      }
     }
     set cp [vstub::calls create_project]
     foreach c $cp {
@@ -295,7 +298,7 @@ proc check_bd::run {build_args} {
       if {[dict get $o -part] ne [dict get $p part]} { lappend errs "[dict get $o -top] part [dict get $o -part]" }
       set g [dict create]
       foreach kv [dict get $o -generic] { lassign [split $kv =] k v; dict set g $k $v }
-      set win [expr {[dict get $o -top] eq "elas_support_wrap" ? {SupportWindow support_window} : {DenseWindow dense_window}}]
+      set win [expr {[dict get $o -top] eq "elas_support_wrap" ? {SupportWindow support_window} : {DenseWindow dense_window LutLanes dense_lut_lanes}}]
       foreach {k opt} [concat {NumDisp num_disp MaxWidth max_width MaxHeight max_height} $win] {
         if {![dict exists $g $k] || [dict get $g $k] != [dict get $p $opt]} { lappend errs "[dict get $o -top] -generic $k is '[expr {[dict exists $g $k] ? [dict get $g $k] : ""}]', -$opt [dict get $p $opt]" }
       }

@@ -1,13 +1,15 @@
 #!/usr/bin/env bash
 # The resource-table renderer on made-up estimates with hand-computed rows:
 # bold shipped windows, thousands separators, percentages of the XC7Z045,
-# BRAM = RAMB36 + RAMB18/2, the one-pair and two-pair sums.
+# BRAM = RAMB36 + RAMB18/2, the one-pair and two-pair sums, the rows of the
+# builds at other D / LutLanes and which builds fit (<= 900 DSP; the dual
+# build also <= 25 % LUT).
 # Usage: check-resource-table.sh WORKDIR
 set -euo pipefail
 root=$(cd "$(dirname "$0")/../.." && pwd)
 w=${1:?usage: check-resource-table.sh WORKDIR}
 rm -rf "$w"; mkdir -p "$w"
-est() {  # core window lut ff ramb18 ramb36 dsp depth
+est() {  # core dir-suffix lut ff ramb18 ramb36 dsp depth
   mkdir -p "$w/$1_w$2"
   printf '{"top": "elas_%s", "lut": %d, "ff": %d, "ramb18": %d, "ramb36": %d, "dsp": %d, "lut_pct": 0, "ff_pct": 0, "bram_pct": 0, "depth": %d, "lutram": 12, "srl": 34, "yosys_seconds": 56}\n' \
     "$1" "$3" "$4" "$5" "$6" "$7" "$8" > "$w/$1_w$2/elas_$1.json"
@@ -15,12 +17,21 @@ est() {  # core window lut ff ramb18 ramb36 dsp depth
 est support 7 12000 20000 1 10 250 7
 est support 9 14164 23456 3 12 299 8
 est dense 5 7957 9000 0 20 278 8
-tclsh "$root/scripts/hw/render-resource-table.tcl" "$w" "$w/table.md" 128 support:7 support:9 dense:5 >/dev/null
+est dense 5_d128_l96 9500 9100 0 20 140 8
+est support 9_d256_l0 30000 40000 4 12 597 9
+est dense 5_d256_l192 12000 15000 0 24 300 8
+tclsh "$root/scripts/hw/render-resource-table.tcl" "$w" "$w/table.md" 128 support:7 support:9 dense:5 \
+  dense:5:128:96 support:9:256:0 dense:5:256:192 >/dev/null
 want=(
   '| elas_support | 7x7 | 48 | 12,000 | 5.49 | 20,000 | 10.5 | 250 | 27.8 | 12 | 34 | 7 | 56 |'
   '| **elas_support** | **9x9** | **80** | **14,164** | **6.48** | **23,456** | **13.5** | **299** | **33.2** | **12** | **34** | **8** | **56** |'
   '| **elas_dense** | **5x5** | **24** | **7,957** | **3.64** | **9,000** | **20** | **278** | **30.9** | **12** | **34** | **8** | **56** |'
-  'One pair at the shipped windows: 22,121 LUT (10.1 %), 577 DSP (64.1 %); two pairs (the dual build): 44,242 LUT (20.2 %), 1154 DSP (128.2 %), before the DMAs and interconnects.'
+  'One pair at the shipped windows: 22,121 LUT (10.1 %), 577 DSP (64.1 %); two such pairs: 44,242 LUT (20.2 %), 1154 DSP (128.2 %), before the DMAs and interconnects.'
+  '| elas_dense | 5x5 | 128 | 96 | 9,500 | 4.35 | 9,100 | 20 | 140 | 15.6 | 8 | 56 |'
+  '| elas_support | 9x9 | 256 | 0 | 30,000 | 13.72 | 40,000 | 14 | 597 | 66.3 | 9 | 56 |'
+  '| one pair, D = 128, LutLanes 0 (the defaults) | 22,121 | 10.1 | 577 | 64.1 | yes |'
+  '| two pairs (the dual build), D = 128, LutLanes 96 | 47,328 | 21.7 | 878 | 97.6 | yes |'
+  '| one pair, D = 256, LutLanes 192 | 42,000 | 19.2 | 897 | 99.7 | yes |'
 )
 fails=0
 for l in "${want[@]}"; do
@@ -29,4 +40,17 @@ done
 if tclsh "$root/scripts/hw/render-resource-table.tcl" "$w" "$w/t2.md" 128 dense:7 >/dev/null 2>&1; then
   echo "check-resource-table: FAIL: a missing estimate was not an error"; fails=1
 fi
+# over 900 DSP, or a dual build over 25 % LUT: "no"
+est dense 5_d256_l192 12000 15000 0 24 304 8
+est dense 5_d128_l96 13000 9100 0 20 140 8
+tclsh "$root/scripts/hw/render-resource-table.tcl" "$w" "$w/t3.md" 128 support:9 dense:5 \
+  dense:5:128:96 support:9:256:0 dense:5:256:192 >/dev/null
+for l in '| two pairs (the dual build), D = 128, LutLanes 96 | 54,328 | 24.9 | 878 | 97.6 | yes |' \
+         '| one pair, D = 256, LutLanes 192 | 42,000 | 19.2 | 901 | 100.1 | no |'; do
+  grep -qxF -- "$l" "$w/t3.md" || { echo "check-resource-table: FAIL: missing line: $l"; fails=1; }
+done
+est dense 5_d128_l96 13400 9100 0 20 140 8
+tclsh "$root/scripts/hw/render-resource-table.tcl" "$w" "$w/t4.md" 128 support:9 dense:5 dense:5:128:96 >/dev/null
+l='| two pairs (the dual build), D = 128, LutLanes 96 | 55,128 | 25.2 | 878 | 97.6 | no |'
+grep -qxF -- "$l" "$w/t4.md" || { echo "check-resource-table: FAIL: missing line: $l"; fails=1; }
 [[ $fails -eq 0 ]] && echo "check-resource-table: ok" || { cat "$w/table.md"; exit 1; }

@@ -7,7 +7,8 @@
 # Options (-name value; scripts/hw/elas_hw.tcl has the list and the checks):
 #   -part xc7z045ffg900-2   -board auto|none|<board part>   -clock_mhz 200
 #   -num_disp 128 -support_window 9 -dense_window 5 -max_width 2048
-#   -max_height 2047 -pairs 1|2 -out DIR -flow ooc|bd|impl|all -jobs 2
+#   -max_height 2047 -pairs 1|2 -dense_lut_lanes auto|0..D -out DIR
+#   -flow ooc|bd|impl|all -jobs 2
 #
 # -flow ooc   out-of-context synthesis of each core alone (constraints/
 #             elas_ooc.xdc): utilisation and timing in OUT/ooc/<core>/
@@ -33,13 +34,12 @@ proc elas_viv::main {argv} {
   }
   set out [dict get $p out]
   file mkdir $out
-  elas_viv::log "part [dict get $p part], [dict get $p pairs] pair(s), clock [dict get $p clock_mhz] MHz, D [dict get $p num_disp], Ws [dict get $p support_window], Wd [dict get $p dense_window], [dict get $p max_width] x [dict get $p max_height], flow [dict get $p flow], out $out"
+  elas_viv::log "part [dict get $p part], [dict get $p pairs] pair(s), clock [dict get $p clock_mhz] MHz, D [dict get $p num_disp], Ws [dict get $p support_window], Wd [dict get $p dense_window], dense LUT lanes [dict get $p dense_lut_lanes], [dict get $p max_width] x [dict get $p max_height], flow [dict get $p flow], out $out"
   set flow [dict get $p flow]
-  # Yosys at D 128: 299 + 278 DSP48E1 per pair (docs/hardware-resources.md),
-  # about linear in D; the XC7Z045 has 900.
-  set dsp [expr {round([dict get $p pairs] * 577.0 * [dict get $p num_disp] / 128)}]
+  # The XC7Z045 has 900 DSP48E1 (estimate: elas_hw::dsp_estimate).
+  set dsp [elas_hw::dsp_estimate [dict get $p pairs] [dict get $p num_disp] [dict get $p dense_lut_lanes]]
   if {$dsp > 900} {
-    elas_viv::log "WARNING: about $dsp DSP48E1 needed ([dict get $p pairs] pairs at D [dict get $p num_disp], Yosys estimate), the XC7Z045 has 900: placement will fail; lower -num_disp"
+    elas_viv::log "WARNING: about $dsp DSP48E1 needed ([dict get $p pairs] pairs at D [dict get $p num_disp], [dict get $p dense_lut_lanes] dense LUT lanes, Yosys estimate), the XC7Z045 has 900: placement will fail; lower -num_disp or raise -dense_lut_lanes"
   }
   if {$flow eq "ooc" || $flow eq "all"} { elas_viv::ooc_all $p }
   if {$flow ne "ooc"} {

@@ -3,7 +3,8 @@
 // masks come from the reference pipeline, under independent random gaps and
 // back-pressure on all three streams, back to back with changing sizes and
 // grid sizes, for every bad-frame case of SPEC §10, in a D = 64 and a
-// D = 128 build.
+// D = 128 build; random frames and a real pair in the D = 256 build (the
+// last section).
 #include <catch2/catch.hpp>
 
 #include <cstdint>
@@ -11,6 +12,7 @@
 #include <vector>
 
 #include "Velas_dense128.h"
+#include "Velas_dense256.h"
 #include "Velas_dense64.h"
 #include "dense_bench.hpp"
 #include "elas/delaunay.hpp"
@@ -431,3 +433,44 @@ TEST_CASE("elas_dense: the first frame after reset is exact at narrow widths, wi
   }
   Verilated::randReset(0);
 }
+
+// ---- D = 256: the largest NumDisp (SPEC §10), as it fits one pair on the
+// XC7Z045: the first adder level of lanes 0..191 in LUTs, of lanes 192..255
+// in DSP slices (LutLanes = 192; docs/hardware-resources.md). MaxWidth 2048,
+// MaxGridCols 512.
+
+TEST_CASE("elas_dense D=256: registers, random frames back to back, cycle bound", "[dense][d256]") {
+  DenseBench<Velas_dense256> tb(20);
+  REQUIRE(tb.read(r::REG_NUM_DISP) == 256);
+  FrameGen gen(200, 256);
+  for (int i = 0; i < 4; ++i) {
+    // widths past D, so that lanes 128..255 see real candidates
+    const DenseFrame f = gen.random_frame(gen.uniform(260, 330), gen.uniform(6, 10), kMaxGridCols128);
+    tb.set_rates(i % 2 ? 0.7 : 1, i % 2 ? 0.3 : 1, i % 2 ? 0.6 : 1);
+    check_frame(tb, f);
+  }
+  // DISP_NUM = 256 with a prior everywhere and full masks: every lane competes.
+  DenseFrame f = gen.random_frame(300, 8, kMaxGridCols128);
+  f.params.disp_num = 256;
+  f.grid = GridMasks(f.width, f.height, f.params.grid_size, 256);
+  for (int gy = 0; gy < f.grid.rows(); ++gy)
+    for (int gx = 0; gx < f.grid.cols(); ++gx)
+      for (int d = 0; d < 256; d += 3) f.grid.set(gx, gy, d);
+  tb.set_rates(1, 1, 1);
+  check_frame(tb, f);
+  const DenseRun got = tb.run(gen.random_frame(512, 8, kMaxGridCols128));
+  CHECK(got.cycles <= static_cast<std::uint32_t>(512 * 8 + 4 * 512 + 256 + 64));
+  CHECK(got.in_stalls == 0);
+}
+
+#ifdef ELAS_DENSE_REAL_IMAGES
+TEST_CASE("elas_dense D=256: Middlebury cones at DISP_NUM 256 with the reference pipeline's prior and masks",
+          "[dense][d256][real][long]") {
+  const std::string root = ELAS_SHARED_DIR "/datasets/";
+  DenseBench<Velas_dense256> tb(21);
+  const ImageU8 l = read_gray(root + "middlebury2003_cones/im2.png");
+  const ImageU8 rr = read_gray(root + "middlebury2003_cones/im6.png");
+  tb.set_rates(1, 1, 0.9);
+  check_frame(tb, pipeline_frame(l, rr, 256, 256));
+}
+#endif

@@ -2,7 +2,8 @@
 // beat: random and synthetic frames of many sizes, run-time parameters (the
 // support left-right check on, off and at thresholds 0/1/2 among them),
 // TVALID gaps and TREADY back-pressure, back-to-back frames, bad frames,
-// reset in the middle of a frame, registers, counters and the interrupt.
+// reset in the middle of a frame, registers, counters and the interrupt;
+// random frames and a real pair in a D = 256 build (the last section).
 #include <catch2/catch.hpp>
 
 #include <algorithm>
@@ -12,6 +13,7 @@
 #include <vector>
 
 #include "Vsupport128.h"
+#include "Vsupport256.h"
 #include "Vsupport64.h"
 #include "elas/synth_scene.hpp"
 #include "support_tb.hpp"
@@ -31,6 +33,7 @@ elas::SynthParams synth_of(int d, int max_w, int max_h) {
 }
 const elas::SynthParams kSynth64 = synth_of(64, 128, 128);
 const elas::SynthParams kSynth128 = synth_of(128, 2048, 2047);
+const elas::SynthParams kSynth256 = synth_of(256, 2048, 2047);
 
 elas::SupportParams params_for(int d) {
   elas::SupportParams p;
@@ -417,3 +420,40 @@ TEST_CASE("support: the first frame after reset is exact with random power-up st
   }
   Verilated::randReset(0);
 }
+
+// ---- D = 256: the largest NumDisp (SPEC §10), MaxWidth 2048.
+
+TEST_CASE("support D=256 (MaxWidth 2048): random and synthetic frames, DISP_NUM up to 256", "[support][d256]") {
+  SupportBench<Vsupport256> tb(11, 0.9, 0.8);
+  REQUIRE(tb.read(r::REG_NUM_DISP) == 256);
+  REQUIRE(tb.read(r::REG_MAX_WIDTH) == 2048);
+  // Disparities up to 252 (textured_frame: 3 * dmax / 4 + 2): lanes 128..255
+  // hold the matches, on rows wider than D.
+  const elas::SupportParams p = params_for(256);
+  const elas::FrameBuffer fb = textured_frame(330, 20, 40, 256);
+  REQUIRE(expected_records(fb, p, kSynth256).size() > 50);
+  check_frame(tb, fb, p, kSynth256);
+  elas::SupportParams q = params_for(256);
+  q.disp_num = 200;
+  q.m2_excl = 2;
+  q.lr_thresh = 0;
+  check_frame(tb, textured_frame(280, 18, 41, 200), q, kSynth256);
+  q.lr_en = false;
+  q.disp_num = 256;
+  check_frame(tb, synth_frame(300, 24, 42), q, kSynth256);
+}
+
+#ifdef ELAS_HAVE_CV
+TEST_CASE("support D=256: real pair (Middlebury cones) at DISP_NUM 256", "[support][d256][real][long]") {
+  SupportBench<Vsupport256> tb(12);
+  const std::string root = std::string(ELAS_SHARED_DIR) + "/datasets/";
+  const elas::ImageU8 l = elas::read_gray(root + "middlebury2003_cones/im2.png");
+  const elas::ImageU8 rt = elas::read_gray(root + "middlebury2003_cones/im6.png");
+  const elas::FrameBuffer fb = elas::make_frame_buffer(l, rt);
+  const elas::SupportParams p = params_for(256);
+  const auto want = expected_records(fb, p, kSynth256);
+  INFO(want.size() - 1 << " records");
+  REQUIRE(want.size() > 1000);
+  check_frame(tb, fb, p, kSynth256);
+}
+#endif
