@@ -4,11 +4,11 @@
 // logic units (DspXor = 1, no LUT). For 24-bit lanes at D = 128 (Yosys,
 // docs/hardware-resources.md) a LUT lane costs 16 LUT6 and about 0.54 DSP
 // slice, a DSP lane no LUT and about 1.97 DSP slices: about 11 LUT per DSP
-// slice saved, the cheapest trade measured (the SIMD stages in LUT adders
-// cost 30..45 LUT per slice). Both groups come out together, at the DSP-XOR
-// latency: the LUT lanes' counts (and, without DSP lanes, the side band)
-// wait in Pad registers, so the caller's pipeline does not depend on
-// LutLanes.
+// slice saved, the cheapest trade measured (a SIMD stage in LUT carry-chain
+// adders costs 32..45 LUT per slice; docs/rtl-dense.md). Both groups come
+// out together, at the DSP-XOR latency: the LUT lanes' counts (and, without
+// DSP lanes, the side band) wait in Pad registers, so the caller's pipeline
+// does not depend on LutLanes.
 //
 // Parameters: Lanes, Width (>= 4), UserWidth, LutLanes (0..Lanes),
 //             OutWidth.

@@ -25,6 +25,11 @@ elas_verilate(elas_verif_common_tests TOP popcount_array PREFIX Vpopcount_array2
 elas_verilate(elas_verif_common_tests TOP popcount_array PREFIX Vpopcount_array24x
   SOURCES ${C}/dsp_alu48.sv ${C}/simd_add.sv ${C}/xor_full_adder.sv ${C}/popcount_array.sv
   ARGS -GLanes=7 -GWidth=24 -GUserWidth=16 -GDspXor=1'b1)
+set(PCS ${C}/dsp_alu48.sv ${C}/simd_add.sv ${C}/xor_full_adder.sv ${C}/popcount_array.sv ${C}/popcount_split.sv)
+elas_verilate(elas_verif_common_tests TOP popcount_split PREFIX Vpopcount_split24
+  SOURCES ${PCS} ARGS -GLanes=7 -GWidth=24 -GUserWidth=16 -GLutLanes=3)
+elas_verilate(elas_verif_common_tests TOP popcount_split PREFIX Vpopcount_split24l
+  SOURCES ${PCS} ARGS -GLanes=7 -GWidth=24 -GUserWidth=16 -GLutLanes=7)
 elas_verilate(elas_verif_common_tests TOP tb_second_min PREFIX Vsecond_min
   SOURCES ${C}/min_tree.sv ${C}/second_min.sv ${CMAKE_CURRENT_SOURCE_DIR}/tb_second_min.sv)
 elas_verilate(elas_verif_common_tests TOP min_tree PREFIX Vmin_tree100

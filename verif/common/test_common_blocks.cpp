@@ -17,6 +17,8 @@
 #include "Vpopcount_array24.h"
 #include "Vpopcount_array24x.h"
 #include "Vpopcount_array80.h"
+#include "Vpopcount_split24.h"
+#include "Vpopcount_split24l.h"
 #include "Vsecond_min.h"
 #include "Vskid.h"
 #include "axil.hpp"
@@ -248,6 +250,15 @@ TEST_CASE("popcount_array: 7 lanes x 24 bits, latency 4, counts exact per lane",
 
 TEST_CASE("popcount_array DspXor: 7 lanes x 24 bits, XOR in DSP logic units, latency 6", "[common][popcount]") {
   popcount_array_test<Vpopcount_array24x>(7, 24, 6);
+}
+
+TEST_CASE("popcount_split: 7 lanes x 24 bits, 3 in LUT full adders, 4 in DSP XOR, latency 6", "[common][popcount]") {
+  popcount_array_test<Vpopcount_split24>(7, 24, 6);
+}
+
+TEST_CASE("popcount_split: 7 lanes x 24 bits, all in LUT full adders, side band delayed, latency 6",
+          "[common][popcount]") {
+  popcount_array_test<Vpopcount_split24l>(7, 24, 6);
 }
 
 TEST_CASE("min_tree: 100 lanes, 3 levels per stage: min, first argmin, valid, tap", "[common][min_tree]") {
