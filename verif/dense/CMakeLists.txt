@@ -26,11 +26,9 @@ endif()
 # The largest NumDisp SPEC §10 allows, built as it fits one pair on the
 # XC7Z045 (the first adder level of 192 of the 256 Hamming lanes in LUTs,
 # docs/hardware-resources.md): its own model in the test program only.
-# [long] cases (whole real pairs at D = 256) carry the ctest label `long`.
 elas_verilate(elas_dense_tests TOP elas_dense PREFIX Velas_dense256 SOURCES ${ELAS_DENSE_RTL}
   ARGS -GNumDisp=256 -GLutLanes=192)
-catch_discover_tests(elas_dense_tests TEST_SPEC "~[long]")
-catch_discover_tests(elas_dense_tests TEST_SPEC "[long]" TEST_PREFIX "long: " PROPERTIES LABELS long)
+catch_discover_tests(elas_dense_tests)
 
 add_executable(elas_dense_block_tests test_dense_blocks.cpp)
 target_link_libraries(elas_dense_block_tests PRIVATE elas_verif_common elas_catch_main)

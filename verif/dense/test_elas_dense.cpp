@@ -465,7 +465,7 @@ TEST_CASE("elas_dense D=256: registers, random frames back to back, cycle bound"
 
 #ifdef ELAS_DENSE_REAL_IMAGES
 TEST_CASE("elas_dense D=256: Middlebury cones at DISP_NUM 256 with the reference pipeline's prior and masks",
-          "[dense][d256][real][long]") {
+          "[dense][d256][real]") {
   const std::string root = ELAS_SHARED_DIR "/datasets/";
   DenseBench<Velas_dense256> tb(21);
   const ImageU8 l = read_gray(root + "middlebury2003_cones/im2.png");

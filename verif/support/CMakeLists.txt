@@ -26,9 +26,7 @@ if(TARGET elas_cv)
   target_compile_definitions(elas_support_tests PRIVATE ELAS_HAVE_CV=1)
 endif()
 # The largest NumDisp SPEC §10 allows (MaxWidth 2048): its own model in the
-# test program only. [long] cases (whole real pairs at D = 256) carry the
-# ctest label `long`.
+# test program only.
 elas_verilate(elas_support_tests TOP elas_support PREFIX Vsupport256 SOURCES ${ELAS_SUPPORT_RTL}
   ARGS -GNumDisp=256 -GMaxWidth=2048 -GMaxHeight=2047)
-catch_discover_tests(elas_support_tests TEST_SPEC "~[long]")
-catch_discover_tests(elas_support_tests TEST_SPEC "[long]" TEST_PREFIX "long: " PROPERTIES LABELS long)
+catch_discover_tests(elas_support_tests)

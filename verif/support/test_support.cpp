@@ -444,7 +444,7 @@ TEST_CASE("support D=256 (MaxWidth 2048): random and synthetic frames, DISP_NUM 
 }
 
 #ifdef ELAS_HAVE_CV
-TEST_CASE("support D=256: real pair (Middlebury cones) at DISP_NUM 256", "[support][d256][real][long]") {
+TEST_CASE("support D=256: real pair (Middlebury cones) at DISP_NUM 256", "[support][d256][real]") {
   SupportBench<Vsupport256> tb(12);
   const std::string root = std::string(ELAS_SHARED_DIR) + "/datasets/";
   const elas::ImageU8 l = elas::read_gray(root + "middlebury2003_cones/im2.png");
