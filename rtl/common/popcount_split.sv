@@ -32,7 +32,9 @@ module popcount_split #(
   output logic [Lanes*OutWidth-1:0] count_o,
   output logic [UserWidth-1:0]      user_o
 );
-  localparam int unsigned XorLanes = Lanes - LutLanes;
+  // clamped, so that a bad LutLanes stops at the check below only
+  localparam int unsigned LutN     = LutLanes > Lanes ? Lanes : LutLanes;
+  localparam int unsigned XorLanes = Lanes - LutN;
   localparam int unsigned LatXor   = 1 + $clog2(Width);              // popcount_array DspXor = 1
   localparam int unsigned LatLut   = 1 + $clog2((Width + 2) / 3);    // DspXor = 0
   localparam int unsigned Pad      = LatXor - LatLut;
@@ -44,22 +46,22 @@ module popcount_split #(
   if (XorLanes > 0) begin : g_xor
     popcount_array #(.Lanes(XorLanes), .Width(Width), .UserWidth(UserWidth), .DspXor(1'b1),
                      .OutWidth(OutWidth)) u_xor (
-      .clk_i, .en_i, .a_i(a_i[Lanes*Width-1:LutLanes*Width]), .b_i(b_i[Lanes*Width-1:LutLanes*Width]),
-      .user_i, .count_o(count_o[Lanes*OutWidth-1:LutLanes*OutWidth]), .user_o);
+      .clk_i, .en_i, .a_i(a_i[Lanes*Width-1:LutN*Width]), .b_i(b_i[Lanes*Width-1:LutN*Width]),
+      .user_i, .count_o(count_o[Lanes*OutWidth-1:LutN*OutWidth]), .user_o);
   end
 
-  if (LutLanes > 0) begin : g_lut
-    logic [LutLanes*OutWidth-1:0] cnt;
-    logic [UserWidth-1:0]         usr;
-    popcount_array #(.Lanes(LutLanes), .Width(Width), .UserWidth(UserWidth), .DspXor(1'b0),
+  if (LutN > 0) begin : g_lut
+    logic [LutN*OutWidth-1:0] cnt;
+    logic [UserWidth-1:0]     usr;
+    popcount_array #(.Lanes(LutN), .Width(Width), .UserWidth(UserWidth), .DspXor(1'b0),
                      .OutWidth(OutWidth)) u_lut (
-      .clk_i, .en_i, .a_i(a_i[LutLanes*Width-1:0]), .b_i(b_i[LutLanes*Width-1:0]),
+      .clk_i, .en_i, .a_i(a_i[LutN*Width-1:0]), .b_i(b_i[LutN*Width-1:0]),
       .user_i, .count_o(cnt), .user_o(usr));
 
     // Pad enabled registers: the counts at the DSP lanes' latency.
     for (genvar k = 0; k <= Pad; k++) begin : g_pad
-      logic [LutLanes*OutWidth-1:0] c;
-      logic [UserWidth-1:0]         u;
+      logic [LutN*OutWidth-1:0] c;
+      logic [UserWidth-1:0]     u;
       if (k == 0) begin : g_in
         assign c = cnt;
         assign u = usr;
@@ -72,7 +74,7 @@ module popcount_split #(
         end
       end
     end
-    assign count_o[LutLanes*OutWidth-1:0] = g_pad[Pad].c;
+    assign count_o[LutN*OutWidth-1:0] = g_pad[Pad].c;
     if (XorLanes == 0) begin : g_user
       assign user_o = g_pad[Pad].u;
     end else begin : g_no_user
