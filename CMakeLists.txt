@@ -18,6 +18,15 @@ option(ELAS_BUILD_VERIF "Verilate the RTL and build its testbenches" ON)
 # Warnings for our own code only (verilated sources get their own flags).
 set(ELAS_WARNINGS -Wall -Wextra)
 
+# `make sanitize` (its own build directory): AddressSanitizer and
+# UndefinedBehaviorSanitizer on every target, the verilated models
+# included; any finding aborts the test (-fno-sanitize-recover).
+option(ELAS_SANITIZE "Build with ASan + UBSan (make sanitize)" OFF)
+if(ELAS_SANITIZE)
+  add_compile_options(-fsanitize=address,undefined -fno-sanitize-recover=all -fno-omit-frame-pointer)
+  add_link_options(-fsanitize=address,undefined -fno-sanitize-recover=all)
+endif()
+
 # 64-bit file offsets and inode numbers on 32-bit targets (the Cortex-A9):
 # without them readdir() fails with EOVERFLOW on file systems with 64-bit
 # directory cookies (seen under qemu-arm on this machine's file system).

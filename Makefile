@@ -12,7 +12,7 @@ VIVADO      ?= vivado
 VIVADO_OUT  ?= $(BUILD)/vivado
 VIVADO_ARGS ?=
 
-.PHONY: all deps configure build verilate test test-long demo eval synth-estimate check-primitives lint cross clean \
+.PHONY: all deps configure build verilate test test-long sanitize demo eval synth-estimate check-primitives lint cross clean \
         vivado vivado-ooc hw-files test-hw resource-table
 
 all: build
@@ -37,6 +37,20 @@ test: deps verilate
 
 test-long: deps verilate
 	cd $(BUILD) && ctest --output-on-failure -j $(JOBS) -L long
+
+# ASan + UBSan (-fno-sanitize-recover: a finding fails its test) in its own
+# build directory: the host library, the CLI, their tests and the verilated
+# models of SAN_VERIF (verif/ subdirectories; the D = 128 synthesis-default
+# models of support/dense/soc take most of the build time, so the default
+# is the rtl/common blocks and the D = 64 support core: README.md, Testing).
+SAN_BUILD ?= build-sanitize
+SAN_VERIF ?= common;support
+sanitize: deps
+	cmake -S . -B $(SAN_BUILD) $(CMAKE_GEN) -DCMAKE_BUILD_TYPE=RelWithDebInfo -DELAS_SANITIZE=ON \
+	  -DELAS_VERIF_SUBDIRS="$(SAN_VERIF)"
+	cmake --build $(SAN_BUILD) -j $(JOBS)
+	cd $(SAN_BUILD) && ASAN_OPTIONS=detect_leaks=1:abort_on_error=1 UBSAN_OPTIONS=print_stacktrace=1 \
+	  ctest --output-on-failure -j $(JOBS) -LE long
 
 # Only the tool: the verilated models are not needed for the demo.
 demo: deps configure
@@ -102,4 +116,4 @@ cross:
 	cd build-arm && ctest --output-on-failure -j $(JOBS)
 
 clean:
-	rm -rf $(BUILD) build-arm out
+	rm -rf $(BUILD) $(SAN_BUILD) build-arm out

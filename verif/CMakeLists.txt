@@ -68,10 +68,12 @@ endforeach()
 
 # The RTL's vendor-primitive branches (what synthesis builds) against the
 # behavioural models simulated above: SAT proofs with Yosys's cell models.
-find_program(ELAS_YOSYS yosys)
-if(ELAS_YOSYS AND NOT CMAKE_CROSSCOMPILING)
+# A missing yosys fails under CI=true and skips elsewhere (need-tools.sh).
+if(NOT CMAKE_CROSSCOMPILING)
   add_test(NAME rtl.primitives_equiv
-           COMMAND bash ${CMAKE_SOURCE_DIR}/scripts/check-primitives-equiv.sh --quick)
+           COMMAND bash ${CMAKE_SOURCE_DIR}/scripts/tests/need-tools.sh yosys --
+                   bash ${CMAKE_SOURCE_DIR}/scripts/check-primitives-equiv.sh --quick)
+  set_tests_properties(rtl.primitives_equiv PROPERTIES SKIP_RETURN_CODE 77)
 endif()
 
 if(NOT CMAKE_CROSSCOMPILING)

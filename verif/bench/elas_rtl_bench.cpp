@@ -162,11 +162,11 @@ int bench_dense(const Args& a) {
   const Stopwatch clock;
   const elas::verif::DenseRun r = tb.run(f);
   const double secs = clock.wall(), cpu = clock.cpu();
-  if (a.flag("check") && r.disp != elas::verif::reference_disp(f)) {
+  if (a.flag("check") && r.beats != elas::verif::reference_disp(f)) {
     std::fprintf(stderr, "dense: output differs from the reference model\n");
     return 1;
   }
-  print({"dense", w, h, r.cycles, r.disp.size(), secs, cpu}, a.flag("json"));
+  print({"dense", w, h, r.cycles, r.beats.size(), secs, cpu}, a.flag("json"));
   return 0;
 }
 #endif

@@ -19,6 +19,14 @@ struct Beat {
   bool operator==(const Beat& o) const { return data == o.data && last == o.last; }
 };
 
+// The beats of one frame: TLAST on the last.
+template <class T>
+std::vector<Beat<T>> frame_beats(const std::vector<T>& v) {
+  std::vector<Beat<T>> b(v.size());
+  for (std::size_t i = 0; i < v.size(); ++i) b[i] = {v[i], i + 1 == v.size()};
+  return b;
+}
+
 // Drives TVALID/TDATA/TLAST from a queue of beats. With probability
 // 1 - valid_prob a cycle without a pending beat shows no TVALID (a gap);
 // once TVALID is up it stays up with the same payload until TREADY.
@@ -119,6 +127,7 @@ class AxisSink : public Agent {
     in_reset_ = r;
     waiting_ = false;
   }
+  void in_reset(bool r) override { set_in_reset(r); }
 
   void sample() override {
     if (in_reset_) return;

@@ -21,6 +21,9 @@ class Agent {
   virtual ~Agent() = default;
   virtual void sample() = 0;  // before the rising edge, signals settled
   virtual void drive() = 0;   // after the rising edge
+  // Sim::reset() brackets the reset cycles with in_reset(true) / (false):
+  // monitors ignore (and forget) what a reset cuts short.
+  virtual void in_reset(bool) {}
 };
 
 // Model needs clk_i (and rst_ni for reset()).
@@ -54,9 +57,11 @@ class Sim {
   }
   // Synchronous active-low reset for `cycles` rising edges.
   void reset(int cycles = 4) {
+    for (Agent* a : agents_) a->in_reset(true);
     m_.rst_ni = 0;
     step(static_cast<std::uint64_t>(cycles));
     m_.rst_ni = 1;
+    for (Agent* a : agents_) a->in_reset(false);
   }
   std::uint64_t cycles() const { return cycles_; }
   Model& model() { return m_; }

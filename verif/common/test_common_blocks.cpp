@@ -28,7 +28,7 @@
 
 using namespace elas::verif;
 
-TEST_CASE("axis_skid_buffer passes every beat in order under random gaps and back-pressure", "[common][skid]") {
+TEST_CASE("axis_skid_buffer passes every beat in order under random gaps and back-pressure", "[common][block]") {
   for (double pv : {1.0, 0.7, 0.3}) {
     for (double pr : {1.0, 0.6, 0.2}) {
       Vskid m;
@@ -94,7 +94,7 @@ void census_stream_test(int window, int depth, int width, int height, std::uint6
 
 }  // namespace
 
-TEST_CASE("line_buffer + window_regs + census match census_transform (Ws = 9)", "[common][census]") {
+TEST_CASE("line_buffer + window_regs + census match census_transform (Ws = 9)", "[common][block]") {
   for (auto [w, h] : {std::pair{9, 9}, {17, 12}, {64, 20}, {33, 15}}) {
     census_stream_test<Vcensus9>(9, 64, w, h, static_cast<std::uint64_t>(w * 100 + h), [](Vcensus9& m) {
       return std::vector<std::uint64_t>{get_bits(m.desc_o, 0, 64), get_bits(m.desc_o, 64, 16)};
@@ -102,7 +102,7 @@ TEST_CASE("line_buffer + window_regs + census match census_transform (Ws = 9)", 
   }
 }
 
-TEST_CASE("line_buffer + window_regs + census match census_transform (Wd = 5)", "[common][census]") {
+TEST_CASE("line_buffer + window_regs + census match census_transform (Wd = 5)", "[common][block]") {
   for (auto [w, h] : {std::pair{5, 5}, {32, 9}, {19, 14}}) {
     census_stream_test<Vcensus5>(5, 32, w, h, static_cast<std::uint64_t>(w * 7 + h),
                                  [](Vcensus5& m) { return std::vector<std::uint64_t>{m.desc_o}; });
@@ -151,14 +151,14 @@ void popcount_test(int width, int latency, SetFn set_bits_fn) {
 
 }  // namespace
 
-TEST_CASE("popcount: 80 bits (AddLevels 2), latency 3, counts exact", "[common][popcount]") {
+TEST_CASE("popcount: 80 bits (AddLevels 2), latency 3, counts exact", "[common][block]") {
   popcount_test<Vpopcount80>(80, 3, [](Vpopcount80& m, const std::vector<std::uint64_t>& w) {
     set_bits(m.bits_i, 0, 64, w[0]);
     set_bits(m.bits_i, 64, 16, w[1]);
   });
 }
 
-TEST_CASE("popcount: 24 bits (AddLevels 1), latency 3, counts exact", "[common][popcount]") {
+TEST_CASE("popcount: 24 bits (AddLevels 1), latency 3, counts exact", "[common][block]") {
   popcount_test<Vpopcount24>(24, 3, [](Vpopcount24& m, const std::vector<std::uint64_t>& w) {
     m.bits_i = static_cast<std::uint32_t>(w[0]);
   });
@@ -238,19 +238,19 @@ void popcount_array_test(int lanes, int width, int latency) {
 }  // namespace
 
 TEST_CASE("popcount_array: 5 lanes x 80 bits in DSP SIMD fields, latency 6, counts exact per lane",
-          "[common][popcount]") {
+          "[common][block]") {
   popcount_array_test<Vpopcount_array80>(5, 80, 6);
 }
 
-TEST_CASE("popcount_array: 7 lanes x 24 bits, latency 4, counts exact per lane", "[common][popcount]") {
+TEST_CASE("popcount_array: 7 lanes x 24 bits, latency 4, counts exact per lane", "[common][block]") {
   popcount_array_test<Vpopcount_array24>(7, 24, 4);
 }
 
-TEST_CASE("popcount_array DspXor: 7 lanes x 24 bits, XOR in DSP logic units, latency 6", "[common][popcount]") {
+TEST_CASE("popcount_array DspXor: 7 lanes x 24 bits, XOR in DSP logic units, latency 6", "[common][block]") {
   popcount_array_test<Vpopcount_array24x>(7, 24, 6);
 }
 
-TEST_CASE("min_tree: 100 lanes, 3 levels per stage: min, first argmin, valid, tap", "[common][min_tree]") {
+TEST_CASE("min_tree: 100 lanes, 3 levels per stage: min, first argmin, valid, tap", "[common][block]") {
   Vmin_tree100 m;
   Sim<Vmin_tree100> sim(m);
   constexpr int kLanes = 100, kLat = 3, kVW = 9, kTap = 4;
@@ -307,7 +307,7 @@ TEST_CASE("min_tree: 100 lanes, 3 levels per stage: min, first argmin, valid, ta
   REQUIRE(checked > 1500);
 }
 
-TEST_CASE("min_tree + second_min give min_pair's m1, d1 and m2 (128 lanes)", "[common][second_min]") {
+TEST_CASE("min_tree + second_min give min_pair's m1, d1 and m2 (128 lanes)", "[common][block]") {
   Vsecond_min m;
   Sim<Vsecond_min> sim(m);
   constexpr int kLanes = 128, kVW = 7, kLat = 4 + 6;
@@ -378,7 +378,7 @@ TEST_CASE("min_tree + second_min give min_pair's m1, d1 and m2 (128 lanes)", "[c
 }
 
 TEST_CASE("axil_slave: register writes, read-back, read side effects, under stream-like interleaving",
-          "[common][axil]") {
+          "[common][block][regs]") {
   Vaxil_regs m;
   Sim<Vaxil_regs> sim(m);
   AxilMaster<std::uint8_t> axil(ELAS_AXIL_PORTS(m), [&] { sim.step(); });

@@ -95,7 +95,7 @@ void check_lr(const Shape& s) {
 
 }  // namespace
 
-TEST_CASE("lr_check: shift array of D accumulators vs a direct evaluation", "[common][lr]") {
+TEST_CASE("lr_check: shift array of D accumulators vs a direct evaluation", "[common][block]") {
   SECTION("dense shape: NumDisp 16, CostWidth 9, MaxCost 279") { check_lr<Vlr_check_dense16>({16, 9, 279, 480, 511}); }
   SECTION("support shape: NumDisp 32, CostWidth 8, MaxCost 80") { check_lr<Vlr_check_support32>({32, 8, 80, 128, 255}); }
 }

@@ -23,7 +23,10 @@ if(TARGET elas_cv)
   target_link_libraries(elas_dense_tests PRIVATE elas_cv)
   target_compile_definitions(elas_dense_tests PRIVATE ELAS_DENSE_REAL_IMAGES)
 endif()
-catch_discover_tests(elas_dense_tests)
+# [long] cases (20,000-frame stress) carry the ctest label `long`: `make
+# test` leaves them out, `make test-long` runs them.
+catch_discover_tests(elas_dense_tests TEST_SPEC "~[long]")
+catch_discover_tests(elas_dense_tests TEST_SPEC "[long]" TEST_PREFIX "long: " PROPERTIES LABELS long)
 
 add_executable(elas_dense_block_tests test_dense_blocks.cpp)
 target_link_libraries(elas_dense_block_tests PRIVATE elas_verif_common elas_catch_main)

@@ -13,6 +13,7 @@
 
 #include "axil.hpp"
 #include "axis.hpp"
+#include "core_run.hpp"
 #include "elas/dense.hpp"
 #include "elas/frame.hpp"
 #include "elas/grid.hpp"
@@ -31,12 +32,8 @@ struct DenseFrame {
   GridMasks grid;    // beats() is the s_axis_grid payload
 };
 
-// What the core did with a frame.
-struct DenseRun {
-  std::vector<std::uint16_t> disp;   // beats up to and including TLAST
-  std::uint32_t status = 0;          // STATUS after the frame (before clearing)
-  std::uint32_t cycles = 0, in_stalls = 0, out_stalls = 0, points = 0;
-};
+// What the core did with a frame: the DISP16 beats, STATUS, the counters.
+using DenseRun = CoreRun<std::uint16_t>;
 
 // Expected DISP16 stream of a frame.
 inline std::vector<std::uint16_t> reference_disp(const DenseFrame& f) {
@@ -70,6 +67,7 @@ class DenseBench {
   AxisSource<std::uint32_t>& pix() { return pix_; }
   AxisSource<std::uint64_t>& grid() { return grid_; }
   AxisSink<std::uint16_t>& out() { return out_; }
+  AxilMaster<std::uint8_t>& axil() { return axil_; }
   std::uint32_t read(std::uint32_t a) { return axil_.read(a); }
   void write(std::uint32_t a, std::uint32_t v) { axil_.write(a, v); }
 
@@ -98,29 +96,21 @@ class DenseBench {
     if (max_cycles == 0) max_cycles = 50 * n + 200000;
     sim_.run_until([this] { return out_.has_frame(); }, max_cycles, "dense output frame");
     DenseRun res;
-    res.disp = out_.take_frame();
+    res.beats = out_.take_frame();
     sim_.run_until([this] { return (read(r::REG_STATUS) & r::STATUS_BUSY) == 0; }, 1000, "BUSY low");
-    res.status = read(r::REG_STATUS);
-    res.cycles = read(r::REG_CYCLES);
-    res.in_stalls = read(r::REG_IN_STALLS);
-    res.out_stalls = read(r::REG_OUT_STALLS);
-    res.points = read(r::REG_POINTS);
+    read_core_counters(res, [this](std::uint32_t a) { return read(a); });
     write(r::REG_STATUS, r::STATUS_W1C_MASK);
-    if (!out_.violations().empty()) throw std::runtime_error("m_axis_disp: " + out_.violations().front());
+    check_monitors();
     return res;
   }
 
   // A well-formed frame.
   DenseRun run(const DenseFrame& f) {
-    return run(f.width, f.height, f.params, beats_of(f.fb.words), beats_of(f.grid.beats()));
+    return run(f.width, f.height, f.params, frame_beats(f.fb.words), frame_beats(f.grid.beats()));
   }
 
-  template <class T>
-  static std::vector<Beat<T>> beats_of(const std::vector<T>& v) {
-    std::vector<Beat<T>> b(v.size());
-    for (std::size_t i = 0; i < v.size(); ++i) b[i] = {v[i], i + 1 == v.size()};
-    return b;
-  }
+  void check_monitors() const { require_no_violations(out_.violations(), "m_axis_disp", axil_.violations()); }
+
 
  private:
   M m_;
@@ -230,6 +220,58 @@ class FrameGen {
       }
     // Bits above D (when D is not a multiple of 64) are never candidates.
     return g;
+  }
+
+  // The streams of frame f, well-formed (kind kGood) or bad in one of the
+  // ways of SPEC §10, and what the core must make of them: the frame with
+  // the missing pixels / masks zeroed, and STATUS.
+  enum StreamKind { kGood, kShortPix, kLongPix, kShortGrid, kLongGrid, kShortPixLongGrid, kStreamKinds };
+  struct Streams {
+    std::vector<Beat<std::uint32_t>> pix;
+    std::vector<Beat<std::uint64_t>> grid;
+    DenseFrame expect;
+    std::uint32_t status = elas::regmap::STATUS_DONE;
+  };
+  Streams streams(const DenseFrame& f, int kind) {
+    namespace r = elas::regmap;
+    Streams s;
+    s.pix = frame_beats(f.fb.words);
+    s.grid = frame_beats(f.grid.beats());
+    s.expect = f;
+    const std::size_t n = s.pix.size(), g = s.grid.size();
+    auto cut_pix = [&](std::size_t k) {
+      s.pix.resize(k);
+      s.pix.back().last = true;
+      std::fill(s.expect.fb.words.begin() + static_cast<std::ptrdiff_t>(k), s.expect.fb.words.end(), 0u);
+      s.status |= r::STATUS_ERR_SHORT;
+    };
+    if (kind == kShortPix) {  // short pixel frame: the rest are zeros
+      cut_pix(static_cast<std::size_t>(uniform(1, static_cast<int>(n) - 1)));
+    } else if (kind == kLongPix) {  // long pixel frame: dropped up to TLAST
+      s.pix.back().last = false;
+      for (int e = uniform(1, 50); e > 0; --e) s.pix.push_back({0xDEADBEEFu, false});
+      s.pix.back().last = true;
+      s.status |= r::STATUS_ERR_LONG;
+    } else if (kind == kShortGrid) {  // short grid: missing masks are empty
+      const std::size_t k = static_cast<std::size_t>(uniform(1, static_cast<int>(g) - 1 + (g == 1)));
+      if (k < g) {
+        s.grid.resize(k);
+        s.grid.back().last = true;
+        std::fill(s.expect.grid.beats().begin() + static_cast<std::ptrdiff_t>(k), s.expect.grid.beats().end(), 0u);
+        s.status |= r::STATUS_ERR_SHORT_GRID;
+      }
+    } else if (kind == kLongGrid) {  // long grid: dropped up to TLAST
+      s.grid.back().last = false;
+      for (int e = uniform(1, 20); e > 0; --e) s.grid.push_back({~0ull, false});
+      s.grid.back().last = true;
+      s.status |= r::STATUS_ERR_LONG_GRID;
+    } else if (kind == kShortPixLongGrid) {  // both streams bad at once
+      cut_pix(n / 2);
+      s.grid.back().last = false;
+      s.grid.push_back({~0ull, true});
+      s.status |= r::STATUS_ERR_LONG_GRID;
+    }
+    return s;
   }
 
   DenseFrame random_frame(int w, int h, int max_grid_cols) {

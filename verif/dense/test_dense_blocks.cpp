@@ -109,7 +109,7 @@ struct GridTb {
 
 }  // namespace
 
-TEST_CASE("dense_grid_buffer: ping-pong schedule and back-pressure", "[dense][grid]") {
+TEST_CASE("dense_grid_buffer: ping-pong schedule and back-pressure", "[dense][block]") {
   GridTb tb;
   std::mt19937_64 rng(5);
   for (const auto& dims : {std::array<int, 3>{37, 23, 5}, {64, 64, 4}, {9, 70, 64}, {50, 30, 7}}) {
@@ -123,7 +123,7 @@ TEST_CASE("dense_grid_buffer: ping-pong schedule and back-pressure", "[dense][gr
   CHECK(tb.long_pulses == 0);
 }
 
-TEST_CASE("dense_grid_buffer: short and long grid frames", "[dense][grid]") {
+TEST_CASE("dense_grid_buffer: short and long grid frames", "[dense][block]") {
   GridTb tb;
   std::mt19937_64 rng(6);
   // Short: TLAST after 13 of 2 * 8 * 5 beats; the rest read as zeros.
@@ -151,7 +151,7 @@ TEST_CASE("dense_grid_buffer: short and long grid frames", "[dense][grid]") {
   CHECK(tb.long_pulses == 1);
 }
 
-TEST_CASE("dense_subpixel: neighbour costs of the argmin and the parabola offset", "[dense][subpixel]") {
+TEST_CASE("dense_subpixel: neighbour costs of the argmin and the parabola offset", "[dense][block]") {
   // Vdense_subpixel: NumDisp 32 (two blocks of 16), CostWidth 9, MaxCost 279,
   // CostDelay 5, UserWidth 2. Costs of pixel k at step k, its argmin at step
   // k + 5, the word 16 d + f ten steps later.
@@ -207,7 +207,7 @@ TEST_CASE("dense_subpixel: neighbour costs of the argmin and the parabola offset
   }
 }
 
-TEST_CASE("median3x3: streaming 3x3 median with missing columns at the row ends", "[dense][median]") {
+TEST_CASE("median3x3: streaming 3x3 median with missing columns at the row ends", "[dense][block]") {
   // Vmedian3x3: DataWidth 8, Fill 0, UserWidth 16. Column x of row y holds
   // rows y-2..y (Fill above and below the frame); the median of centre
   // (x-1, y-1) leaves 10 steps after its newest column, with that column's user.

@@ -60,8 +60,8 @@ void check_frame(DenseBench<M>& tb, const DenseFrame& f, std::uint32_t expect_st
   INFO(describe(f));
   const auto want = reference_disp(f);
   const DenseRun got = tb.run(f);
-  INFO(first_diff(got.disp, want, f.width));
-  REQUIRE(got.disp == want);
+  INFO(first_diff(got.beats, want, f.width));
+  REQUIRE(got.beats == want);
   CHECK(got.status == expect_status);
   CHECK(got.points == static_cast<std::uint32_t>(valid_count(want)));
 }
@@ -91,8 +91,10 @@ DenseFrame pipeline_frame(const ImageU8& left, const ImageU8& right, int d, int 
 
 }  // namespace
 
-TEST_CASE("elas_dense registers: identity, parameters, defaults, W1C", "[dense]") {
+TEST_CASE("elas_dense registers: identity, parameters, defaults, W1C; AW/W skew, B/R back-pressure", "[dense][regs]") {
   DenseBench<Velas_dense64> tb(1);
+  // W before, with or after AW; BREADY / RREADY low half the time.
+  tb.axil().set_timing(skewed_axil_timing(4));
   CHECK(tb.read(r::REG_ID) == r::ID_DENSE);
   CHECK(tb.read(r::REG_VERSION) == r::VERSION);
   CHECK(tb.read(r::REG_MAX_WIDTH) == 512);
@@ -133,9 +135,11 @@ TEST_CASE("elas_dense registers: identity, parameters, defaults, W1C", "[dense]"
   tb.sim().step(2);
   CHECK(tb.read(r::REG_STATUS) == 0);
   CHECK(tb.model().irq_o == 0);
+  CHECK(tb.axil().response_stalls() > 20);  // the back-pressure happened
+  CHECK(tb.axil().violations().empty());
 }
 
-TEST_CASE("elas_dense D=64: random frames back to back, bit-exact", "[dense]") {
+TEST_CASE("elas_dense D=64: random frames back to back, bit-exact", "[dense][frames]") {
   DenseBench<Velas_dense64> tb(2);
   FrameGen gen(20, 64);
   for (int i = 0; i < 30; ++i) {
@@ -148,14 +152,14 @@ TEST_CASE("elas_dense D=64: random frames back to back, bit-exact", "[dense]") {
   }
 }
 
-TEST_CASE("elas_dense D=64: START while busy is queued and takes the new registers", "[dense]") {
+TEST_CASE("elas_dense D=64: START while busy is queued and takes the new registers", "[dense][b2b]") {
   DenseBench<Velas_dense64> tb(11);
   FrameGen gen(110, 64);
   const DenseFrame a = gen.random_frame(60, 20, kMaxGridCols64);
   const DenseFrame b = gen.random_frame(33, 14, kMaxGridCols64);
   for (const DenseFrame* f : {&a, &b}) {
-    for (const auto& x : DenseBench<Velas_dense64>::beats_of(f->fb.words)) tb.pix().push(x.data, x.last);
-    for (const auto& x : DenseBench<Velas_dense64>::beats_of(f->grid.beats())) tb.grid().push(x.data, x.last);
+    for (const auto& x : frame_beats(f->fb.words)) tb.pix().push(x.data, x.last);
+    for (const auto& x : frame_beats(f->grid.beats())) tb.grid().push(x.data, x.last);
   }
   tb.configure(a.width, a.height, a.params);
   tb.write(r::REG_CTRL, r::CTRL_START);
@@ -171,7 +175,7 @@ TEST_CASE("elas_dense D=64: START while busy is queued and takes the new registe
   CHECK(tb.read(r::REG_STATUS) == r::STATUS_DONE);
 }
 
-TEST_CASE("elas_dense D=64: throughput and cycle bound without stalls", "[dense]") {
+TEST_CASE("elas_dense D=64: throughput and cycle bound without stalls", "[dense][perf]") {
   DenseBench<Velas_dense64> tb(3);
   FrameGen gen(30, 64);
   int k = 0;
@@ -183,7 +187,7 @@ TEST_CASE("elas_dense D=64: throughput and cycle bound without stalls", "[dense]
     tb.set_rates(1, 0.35, 1);
     const DenseRun got = tb.run(f);
     INFO(describe(f));
-    REQUIRE(got.disp == want);
+    REQUIRE(got.beats == want);
     const int w = f.width, n = f.width * f.height, rd = 2, d = 64;
     CHECK(got.cycles <= static_cast<std::uint32_t>(n + (rd + 2) * w + d + 64));
     CHECK(got.cycles >= static_cast<std::uint32_t>(n));
@@ -192,7 +196,19 @@ TEST_CASE("elas_dense D=64: throughput and cycle bound without stalls", "[dense]
   }
 }
 
-TEST_CASE("elas_dense D=64: back-pressure on each stream alone", "[dense]") {
+TEST_CASE("elas_dense D=64: WIDTH = MaxWidth, HEIGHT = MaxHeight, bit-exact", "[dense][sizes]") {
+  // Every line-buffer and grid-buffer address is written 511 times and the
+  // row counters reach their largest value.
+  DenseBench<Velas_dense64> tb(14);
+  FrameGen gen(140, 64);
+  DenseFrame f = gen.random_frame(512, 511, kMaxGridCols64);
+  f.params.median = 3;
+  tb.set_rates(0.95, 0.9, 0.95);
+  check_frame(tb, f);
+  CHECK(tb.read(r::REG_FRAMES) == 1);
+}
+
+TEST_CASE("elas_dense D=64: back-pressure on each stream alone", "[dense][backpressure]") {
   DenseBench<Velas_dense64> tb(4);
   FrameGen gen(40, 64);
   const double rates[][3] = {{0.2, 1, 1}, {1, 0.02, 1}, {1, 1, 0.2}, {0.5, 0.1, 0.3}};
@@ -204,64 +220,27 @@ TEST_CASE("elas_dense D=64: back-pressure on each stream alone", "[dense]") {
   }
 }
 
-TEST_CASE("elas_dense D=64: bad frames set their bit, still emit W*H beats, next frame exact", "[dense]") {
+TEST_CASE("elas_dense D=64: bad frames set their bit, still emit W*H beats, next frame exact", "[dense][bad]") {
   DenseBench<Velas_dense64> tb(5);
   FrameGen gen(50, 64);
   for (int round = 0; round < 2; ++round) {
     tb.set_rates(round ? 0.6 : 1, round ? 0.5 : 1, round ? 0.7 : 1);
-    for (int kind = 0; kind < 5; ++kind) {
-      DenseFrame f = gen.random_frame(gen.uniform(20, 60), gen.uniform(8, 24), kMaxGridCols64);
-      auto pix = DenseBench<Velas_dense64>::beats_of(f.fb.words);
-      auto grid = DenseBench<Velas_dense64>::beats_of(f.grid.beats());
-      DenseFrame expect = f;
-      std::uint32_t status = r::STATUS_DONE;
-      const std::size_t n = pix.size(), g = grid.size();
-      if (kind == 0) {  // short pixel frame: the rest are zeros
-        const std::size_t k = static_cast<std::size_t>(gen.uniform(1, static_cast<int>(n) - 1));
-        pix.resize(k);
-        pix.back().last = true;
-        std::fill(expect.fb.words.begin() + static_cast<std::ptrdiff_t>(k), expect.fb.words.end(), 0u);
-        status |= r::STATUS_ERR_SHORT;
-      } else if (kind == 1) {  // long pixel frame: dropped up to TLAST
-        pix.back().last = false;
-        for (int e = gen.uniform(1, 50); e > 0; --e) pix.push_back({0xDEADBEEFu, false});
-        pix.back().last = true;
-        status |= r::STATUS_ERR_LONG;
-      } else if (kind == 2) {  // short grid: missing masks are empty
-        const std::size_t k = static_cast<std::size_t>(gen.uniform(1, static_cast<int>(g) - 1 + (g == 1)));
-        if (k < g) {
-          grid.resize(k);
-          grid.back().last = true;
-          std::fill(expect.grid.beats().begin() + static_cast<std::ptrdiff_t>(k), expect.grid.beats().end(), 0u);
-          status |= r::STATUS_ERR_SHORT_GRID;
-        }
-      } else if (kind == 3) {  // long grid
-        grid.back().last = false;
-        for (int e = gen.uniform(1, 20); e > 0; --e) grid.push_back({~0ull, false});
-        grid.back().last = true;
-        status |= r::STATUS_ERR_LONG_GRID;
-      } else {  // both streams bad at once: short pixels, long grid
-        const std::size_t k = n / 2;
-        pix.resize(k);
-        pix.back().last = true;
-        std::fill(expect.fb.words.begin() + static_cast<std::ptrdiff_t>(k), expect.fb.words.end(), 0u);
-        grid.back().last = false;
-        grid.push_back({~0ull, true});
-        status |= r::STATUS_ERR_SHORT | r::STATUS_ERR_LONG_GRID;
-      }
+    for (int kind = FrameGen::kShortPix; kind < FrameGen::kStreamKinds; ++kind) {
+      const DenseFrame f = gen.random_frame(gen.uniform(20, 60), gen.uniform(8, 24), kMaxGridCols64);
+      const FrameGen::Streams st = gen.streams(f, kind);
       INFO("kind " << kind << " " << describe(f));
-      const auto want = reference_disp(expect);
-      const DenseRun got = tb.run(f.width, f.height, f.params, pix, grid);
-      INFO(first_diff(got.disp, want, f.width));
-      REQUIRE(got.disp == want);
-      CHECK(got.status == status);
+      const auto want = reference_disp(st.expect);
+      const DenseRun got = tb.run(f.width, f.height, f.params, st.pix, st.grid);
+      INFO(first_diff(got.beats, want, f.width));
+      REQUIRE(got.beats == want);
+      CHECK(got.status == st.status);
       // The next frame is exact.
       check_frame(tb, gen.random_frame(gen.uniform(10, 50), gen.uniform(6, 20), kMaxGridCols64));
     }
   }
 }
 
-TEST_CASE("elas_dense D=64: invalid configurations are refused", "[dense]") {
+TEST_CASE("elas_dense D=64: invalid configurations are refused", "[dense][bad]") {
   DenseBench<Velas_dense64> tb(6);
   FrameGen gen(60, 64);
   struct Bad {
@@ -305,7 +284,7 @@ TEST_CASE("elas_dense D=64: invalid configurations are refused", "[dense]") {
 // Sub-pixel refinement and the median off: the words are SPEC §9's 16 dL (the
 // model's dense_oracle test shows that this model path is the literal SPEC),
 // and the frame takes exactly the cycles it took before the two stages.
-TEST_CASE("elas_dense D=64: SUBPIXEL_EN = 0, MEDIAN = 0 give integer words as before", "[dense]") {
+TEST_CASE("elas_dense D=64: SUBPIXEL_EN = 0, MEDIAN = 0 give integer words as before", "[dense][params][perf]") {
   DenseBench<Velas_dense64> tb(12);
   FrameGen gen(120, 64);
   for (int i = 0; i < 6; ++i) {
@@ -316,20 +295,20 @@ TEST_CASE("elas_dense D=64: SUBPIXEL_EN = 0, MEDIAN = 0 give integer words as be
     const auto want = reference_disp(f);
     const DenseRun got = tb.run(f);
     INFO(describe(f));
-    REQUIRE(got.disp == want);
-    for (auto v : got.disp) REQUIRE((v == kDispInvalid || v % 16 == 0));
+    REQUIRE(got.beats == want);
+    for (auto v : got.beats) REQUIRE((v == kDispInvalid || v % 16 == 0));
     // W*H + rd*W + rd + Sr + 3 cycles, Sr = Se + D + 1, Se = 10 (Wd 5): docs/rtl-dense.md
     CHECK(got.cycles == static_cast<std::uint32_t>(f.width * f.height + 2 * f.width + 2 + (10 + 64 + 1) + 3));
     // Both stages on: the words of the model, the median's output W + 12 steps later.
     f.params.subpixel_en = true;
     f.params.median = 3;
     const DenseRun on = tb.run(f);
-    REQUIRE(on.disp == reference_disp(f));
+    REQUIRE(on.beats == reference_disp(f));
     CHECK(on.cycles == got.cycles + static_cast<std::uint32_t>(f.width) + 12);
   }
 }
 
-TEST_CASE("elas_dense D=64: synthetic scene with the reference pipeline's prior and masks", "[dense]") {
+TEST_CASE("elas_dense D=64: synthetic scene with the reference pipeline's prior and masks", "[dense][frames]") {
   DenseBench<Velas_dense64> tb(7);
   const SynthScene s = make_synth_scene(160, 96, 11);
   const DenseFrame f = pipeline_frame(s.left, s.right, std::max(16, std::min(64, s.max_disparity + 4)), 64);
@@ -359,7 +338,7 @@ TEST_CASE("elas_dense: Middlebury pairs with the reference pipeline's prior and 
 }
 #endif
 
-TEST_CASE("elas_dense D=128: random frames back to back, bit-exact", "[dense]") {
+TEST_CASE("elas_dense D=128: random frames back to back, bit-exact", "[dense][frames][perf]") {
   DenseBench<Velas_dense128> tb(10);
   FrameGen gen(100, 128);
   for (int i = 0; i < 6; ++i) {
@@ -372,7 +351,7 @@ TEST_CASE("elas_dense D=128: random frames back to back, bit-exact", "[dense]") 
   const DenseFrame f = gen.random_frame(256, 10, kMaxGridCols128);
   const auto want = reference_disp(f);
   const DenseRun got = tb.run(f);
-  REQUIRE(got.disp == want);
+  REQUIRE(got.beats == want);
   CHECK(got.cycles <= static_cast<std::uint32_t>(256 * 10 + 4 * 256 + 128 + 64));
   CHECK(got.in_stalls == 0);
 }
@@ -430,4 +409,102 @@ TEST_CASE("elas_dense: the first frame after reset is exact at narrow widths, wi
     }
   }
   Verilated::randReset(0);
+}
+
+// ---- random stress ----------------------------------------------------------
+
+namespace {
+
+struct StressCounts {
+  int frames = 0, bad_streams = 0, refused = 0;
+  long long valid_pixels = 0;
+};
+
+// A START the D = 64 build must refuse (SPEC §10): one register out of range.
+void make_invalid(FrameGen& gen, int& w, int& h, DenseParams& p) {
+  switch (gen.uniform(0, 7)) {
+    case 0: w = gen.uniform(0, 4); break;
+    case 1: w = gen.uniform(513, 4095); break;
+    case 2: h = gen.uniform(0, 4); break;
+    case 3: h = gen.uniform(512, 4095); break;
+    case 4: p.disp_num = gen.coin(0.5) ? gen.uniform(0, 15) : gen.uniform(65, 255); break;
+    case 5: p.grid_size = gen.coin(0.5) ? gen.uniform(0, 3) : gen.uniform(65, 255); break;
+    case 6: p.plane_radius = 8; break;
+    default: p.median = gen.coin(0.5) ? 1 : gen.uniform(4, 255); break;
+  }
+}
+
+// `frames` random frames back to back on one D = 64 core: random sizes
+// (WIDTH = MaxWidth among them), random registers, independent duty cycles
+// on the three streams, random AXI-Lite timing, and one frame in eight bad
+// (short/long pixel or grid stream, or refused at START). Every output
+// beat, STATUS and POINTS / FRAMES checked.
+StressCounts dense_stress(int frames, std::uint64_t seed) {
+  namespace rm = elas::regmap;
+  DenseBench<Velas_dense64> tb(seed);
+  FrameGen gen(seed * 7 + 1, 64);
+  const double rates[] = {1.0, 1.0, 0.9, 0.7, 0.5, 0.3};
+  StressCounts n;
+  std::uint32_t done = 0;  // FRAMES so far
+  for (int f = 0; f < frames; ++f) {
+    tb.set_rates(rates[gen.uniform(0, 5)], rates[gen.uniform(0, 5)] / (gen.coin(0.2) ? 5 : 1), rates[gen.uniform(0, 5)]);
+    tb.axil().set_timing(gen.coin(0.5) ? AxilTiming{} : skewed_axil_timing(seed * 1000003 + static_cast<std::uint64_t>(f)));
+    const bool wide = gen.uniform(0, 31) == 0;
+    int w = wide ? 512 : gen.uniform(5, 72), h = wide ? gen.uniform(5, 8) : gen.uniform(5, gen.coin(0.1) ? 40 : 20);
+    DenseFrame fr = gen.random_frame(w, h, kMaxGridCols64);
+    const int pick = gen.uniform(0, 23);  // 0..2 bad streams, 3 refused, else well-formed
+    const int kind = pick <= 2 ? gen.uniform(FrameGen::kShortPix, FrameGen::kStreamKinds - 1) : FrameGen::kGood;
+    INFO("stress frame " << f << " (seed " << seed << "): " << describe(fr) << ", stream kind " << kind
+                         << (pick == 3 ? ", refused" : ""));
+    if (pick == 3) {
+      DenseParams p = fr.params;
+      make_invalid(gen, w, h, p);
+      tb.configure(w, h, p);
+      tb.write(rm::REG_CTRL, rm::CTRL_START);
+      tb.sim().step(20);
+      REQUIRE(tb.read(rm::REG_STATUS) == rm::STATUS_ERR_CONFIG);
+      REQUIRE(tb.read(rm::REG_FRAMES) == done);
+      // (s_axis_pix_tready may be high: the input skid buffer takes beats
+      // ahead of START, as for a frame whose pixels wait for it.)
+      REQUIRE(tb.model().s_axis_grid_tready == 0);
+      REQUIRE(tb.model().m_axis_disp_tvalid == 0);
+      REQUIRE(tb.out().beats().empty());
+      tb.write(rm::REG_STATUS, rm::STATUS_W1C_MASK);
+      ++n.refused;
+    } else {
+      const FrameGen::Streams st = gen.streams(fr, kind);
+      const auto want = reference_disp(st.expect);
+      const DenseRun got = tb.run(w, h, fr.params, st.pix, st.grid);
+      INFO(first_diff(got.beats, want, w));
+      REQUIRE(got.beats == want);
+      REQUIRE(got.status == st.status);
+      REQUIRE(got.points == static_cast<std::uint32_t>(valid_count(want)));
+      REQUIRE(got.frames == ++done);
+      REQUIRE(got.cycles >= static_cast<std::uint32_t>(w * h));
+      // Extra beats of a long stream are dropped up to TLAST.
+      tb.sim().run_until([&] { return tb.pix().idle() && tb.grid().idle(); }, 20000, "drop of the extra beats");
+      n.bad_streams += kind != FrameGen::kGood;
+      n.valid_pixels += got.points;
+    }
+    ++n.frames;
+  }
+  return n;
+}
+
+}  // namespace
+
+TEST_CASE("elas_dense D=64: 1,000 random frames, duty cycles, AXI-Lite skew, bad frames mixed in", "[dense][stress]") {
+  const StressCounts n = dense_stress(1000, 31);
+  CHECK(n.frames == 1000);
+  CHECK(n.bad_streams > 60);  // the mix really has bad frames
+  CHECK(n.refused > 20);
+  CHECK(n.valid_pixels > 100000);
+}
+
+TEST_CASE("elas_dense D=64: 20,000 random frames, duty cycles, AXI-Lite skew, bad frames mixed in",
+          "[dense][stress][long]") {
+  const StressCounts n = dense_stress(20000, 37);
+  CHECK(n.frames == 20000);
+  CHECK(n.bad_streams > 1200);
+  CHECK(n.refused > 400);
 }

@@ -80,7 +80,7 @@ constexpr std::uint32_t kRun = dma::CR_RS | dma::CR_IOC_IRQ_EN | dma::CR_ERR_IRQ
 
 }  // namespace
 
-TEST_CASE("AXI DMA model: reset state, Halted/Idle, LENGTH ignored while halted", "[dma]") {
+TEST_CASE("AXI DMA model: reset state, Halted/Idle, LENGTH ignored while halted", "[soc][dma]") {
   Bench b;
   CHECK(b.rd(dma::MM2S_DMASR) == dma::SR_HALTED);  // Idle stays 0 until a first transfer
   CHECK(b.rd(dma::S2MM_DMASR) == dma::SR_HALTED);
@@ -103,7 +103,7 @@ TEST_CASE("AXI DMA model: reset state, Halted/Idle, LENGTH ignored while halted"
   CHECK(b.model->violations().empty());
 }
 
-TEST_CASE("AXI DMA model: MM2S streams memory with TLAST on the last beat, IOC and Idle", "[dma]") {
+TEST_CASE("AXI DMA model: MM2S streams memory with TLAST on the last beat, IOC and Idle", "[soc][dma]") {
   for (int trial = 0; trial < 4; ++trial) {
     Bench b(trial == 0 ? 8 : 2.5, trial >= 2 ? 0.3 : 0, trial == 3 ? 40 : 0, trial >= 1 ? 0.6 : 1);
     const std::size_t words = 300 + 17 * trial;
@@ -136,7 +136,7 @@ TEST_CASE("AXI DMA model: MM2S streams memory with TLAST on the last beat, IOC a
   }
 }
 
-TEST_CASE("AXI DMA model: S2MM writes a packet, completes at TLAST, S2MM_LENGTH reads the bytes received", "[dma]") {
+TEST_CASE("AXI DMA model: S2MM writes a packet, completes at TLAST, S2MM_LENGTH reads the bytes received", "[soc][dma]") {
   for (int trial = 0; trial < 3; ++trial) {
     Bench b(trial == 1 ? 1.5 : 8, trial == 2 ? 0.4 : 0, trial == 2 ? 30 : 0, 1, trial >= 1 ? 0.5 : 1);
     std::vector<std::uint32_t> pkt(123 + trial);
@@ -158,7 +158,7 @@ TEST_CASE("AXI DMA model: S2MM writes a packet, completes at TLAST, S2MM_LENGTH 
   }
 }
 
-TEST_CASE("AXI DMA model: S2MM packet longer than LENGTH is DMAIntErr, halts, raises the error interrupt", "[dma]") {
+TEST_CASE("AXI DMA model: S2MM packet longer than LENGTH is DMAIntErr, halts, raises the error interrupt", "[soc][dma]") {
   Bench b;
   b.wr(dma::S2MM_DMACR, kRun);
   b.wr(dma::S2MM_DA, kBase);
@@ -178,7 +178,7 @@ TEST_CASE("AXI DMA model: S2MM packet longer than LENGTH is DMAIntErr, halts, ra
   CHECK_FALSE(b.model->s2mm_irq());
 }
 
-TEST_CASE("AXI DMA model: address errors (DECERR outside memory, SLVERR from a faulty slave)", "[dma]") {
+TEST_CASE("AXI DMA model: address errors (DECERR outside memory, SLVERR from a faulty slave)", "[soc][dma]") {
   SECTION("MM2S source outside memory") {
     Bench b;
     b.wr(dma::MM2S_DMACR, kRun);
@@ -215,7 +215,7 @@ TEST_CASE("AXI DMA model: address errors (DECERR outside memory, SLVERR from a f
   }
 }
 
-TEST_CASE("AXI DMA model: what PG021 forbids is recorded as a violation", "[dma]") {
+TEST_CASE("AXI DMA model: what PG021 forbids is recorded as a violation", "[soc][dma]") {
   Bench b(1);
   b.wr(dma::MM2S_DMACR, kRun);
   b.wr(dma::MM2S_SA, kBase);
@@ -230,7 +230,7 @@ TEST_CASE("AXI DMA model: what PG021 forbids is recorded as a violation", "[dma]
   CHECK((b.rd(dma::S2MM_DMASR) & dma::SR_DMA_INT_ERR) != 0);
 }
 
-TEST_CASE("AXI DMA model: back-to-back transfers on one channel, one interrupt each", "[dma]") {
+TEST_CASE("AXI DMA model: back-to-back transfers on one channel, one interrupt each", "[soc][dma]") {
   Bench b(4, 0.2, 10, 0.7);
   b.fill(kBase, 1000, 3);
   b.wr(dma::MM2S_DMACR, kRun);

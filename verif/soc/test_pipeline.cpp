@@ -88,7 +88,7 @@ std::vector<PipelinedFrame> pipelined(const std::vector<StereoFrame>& input, int
 
 }  // namespace
 
-TEST_CASE("pipeline: results in order, equal to run_frame, one pair and two", "[pipeline]") {
+TEST_CASE("pipeline: results in order, equal to run_frame, one pair and two", "[soc][pipeline]") {
   const auto input = frames(7, 72, 48);
   // The unpipelined run, frame by frame.
   SimPlatform plat;
@@ -128,14 +128,14 @@ TEST_CASE("pipeline: results in order, equal to run_frame, one pair and two", "[
   }
 }
 
-TEST_CASE("pipeline: both buffer sets are carved before the first pass", "[pipeline]") {
+TEST_CASE("pipeline: both buffer sets are carved before the first pass", "[soc][pipeline]") {
   SimPlatform plat;
   const auto out = pipelined(frames(3, 64, 40), 1, 1, &plat);
   CHECK(out.size() == 3);
   CHECK(plat.allocations() == 8);  // frame, records, grid, disp; frame.1, ...
 }
 
-TEST_CASE("pipeline: a pass that never completes stops the run naming it; the pairs recover", "[pipeline]") {
+TEST_CASE("pipeline: a pass that never completes stops the run naming it; the pairs recover", "[soc][pipeline]") {
   SimPlatform plat;
   DriverOptions o;
   o.timeout = std::chrono::milliseconds(2);
@@ -165,7 +165,7 @@ TEST_CASE("pipeline: a pass that never completes stops the run naming it; the pa
     require_same(out[k].result.pipeline, elas::soc::test::run_ref(input[k].left, input[k].right, drv.params()));
 }
 
-TEST_CASE("schedule model: the pipeline's policy replayed with durations", "[pipeline][model]") {
+TEST_CASE("schedule model: the pipeline's policy replayed with durations", "[soc][pipeline][perf]") {
   using elas::driver::FrameCost;
   using elas::driver::schedule_frames;
   const std::vector<FrameCost> host_bound(200, FrameCost{0, 5, 10, 3});

@@ -87,7 +87,7 @@ void real_pair(const Pair& pr) {
 
 }  // namespace
 
-TEST_CASE("sim SoC: open reads both cores' identification and synthesis parameters", "[soc]") {
+TEST_CASE("sim SoC: open reads both cores' identification and synthesis parameters", "[soc][regs]") {
   Soc soc;
   const auto& s = soc.drv.support_info();
   const auto& d = soc.drv.dense_info();
@@ -104,7 +104,7 @@ TEST_CASE("sim SoC: open reads both cores' identification and synthesis paramete
   CHECK_THROWS_WITH(soc.plat.window("elas_support1"), Catch::Contains("elas_support1"));
 }
 
-TEST_CASE("sim SoC: synthetic and random frames of several sizes, bit-exact with the reference model", "[soc]") {
+TEST_CASE("sim SoC: synthetic and random frames of several sizes, bit-exact with the reference model", "[soc][frames]") {
   std::mt19937_64 rng(42);
   const std::vector<std::pair<int, int>> sizes = {{64, 48}, {65, 47}, {97, 33}, {120, 90}, {33, 200}};
   Soc soc;
@@ -192,7 +192,7 @@ TEST_CASE("sim SoC: run-time registers reach the hardware", "[soc][params]") {
   check("MIN_SUPPORT 5, GRID_SIZE 8", p);
 }
 
-TEST_CASE("sim SoC: buffers are allocated once per frame size and reused", "[soc]") {
+TEST_CASE("sim SoC: buffers are allocated once per frame size and reused", "[soc][frames]") {
   const elas::SynthScene a = elas::make_synth_scene(64, 40, 1), b = elas::make_synth_scene(80, 50, 2);
   Soc soc;
   const PipelineParams p = soc.params();

@@ -56,7 +56,7 @@ DriverOptions patient() {
 
 }  // namespace
 
-TEST_CASE("fake UIO: frames through the real UioPlatform mappings, bit-exact with the reference", "[uio][frame]") {
+TEST_CASE("fake UIO: frames through the real UioPlatform mappings, bit-exact with the reference", "[soc][uio][frames]") {
   FakeBoard b;
   ElasDriver drv(b.plat, patient());
   drv.open();
@@ -93,7 +93,7 @@ TEST_CASE("fake UIO: frames through the real UioPlatform mappings, bit-exact wit
   for (const auto& v : b.emu.soc().violations()) FAIL_CHECK("DMA model: " << v);
 }
 
-TEST_CASE("fake UIO: the pipelined driver over UioPlatform, in order and bit-exact", "[uio][frame]") {
+TEST_CASE("fake UIO: the pipelined driver over UioPlatform, in order and bit-exact", "[soc][uio][frames]") {
   FakeBoard b;
   ElasDriver drv(b.plat, patient());
   drv.open();

@@ -19,10 +19,18 @@ elas_verilate(elas_vsupport TOP tb_support_filter PREFIX Vsupport_filter
 
 add_executable(elas_support_tests test_support.cpp test_support_filter.cpp)
 target_link_libraries(elas_support_tests PRIVATE elas_vsupport elas_catch_main)
+# The largest frame and the trailer's saturation: D = 16, MaxWidth 512,
+# MaxHeight 4095 (a 512 x 4095 frame has more than 0xFFFFF positions; the
+# line buffers' address logic is MaxWidth's, the same at every width).
+elas_verilate(elas_support_tests TOP elas_support PREFIX Vsupport16 SOURCES ${ELAS_SUPPORT_RTL}
+  ARGS -GNumDisp=16 -GMaxWidth=512 -GMaxHeight=4095)
 set_source_files_properties(test_support.cpp test_support_filter.cpp PROPERTIES COMPILE_OPTIONS "${ELAS_WARNINGS}")
 target_compile_definitions(elas_support_tests PRIVATE ELAS_SHARED_DIR="${CMAKE_SOURCE_DIR}/../shared")
 if(TARGET elas_cv)
   target_link_libraries(elas_support_tests PRIVATE elas_cv)
   target_compile_definitions(elas_support_tests PRIVATE ELAS_HAVE_CV=1)
 endif()
-catch_discover_tests(elas_support_tests)
+# [long] cases (20,000-frame stress) carry the ctest label `long`: `make
+# test` leaves them out, `make test-long` runs them.
+catch_discover_tests(elas_support_tests TEST_SPEC "~[long]")
+catch_discover_tests(elas_support_tests TEST_SPEC "[long]" TEST_PREFIX "long: " PROPERTIES LABELS long)

@@ -1,5 +1,7 @@
 // Testbench harness for a verilated elas_support model M: pixel source,
 // record sink, AXI-Lite master, and the reference model's expected stream.
+// run() has the shape of DenseBench::run (core_run.hpp): the output frame,
+// STATUS and the counters, the monitors checked.
 #pragma once
 
 #include <cstdint>
@@ -9,6 +11,7 @@
 
 #include "axil.hpp"
 #include "axis.hpp"
+#include "core_run.hpp"
 #include "elas/frame.hpp"
 #include "elas/params.hpp"
 #include "elas/records.hpp"
@@ -24,6 +27,8 @@ inline std::vector<std::uint32_t> expected_records(const FrameBuffer& fb, const 
                                                    const SynthParams& s) {
   return pack_records(points_of(run_support(fb, p, s).kept));
 }
+
+using SupportRun = CoreRun<std::uint32_t>;
 
 template <class M>
 class SupportBench {
@@ -55,6 +60,7 @@ class SupportBench {
   Sim<M>& sim() { return sim_; }
   AxisSource<std::uint32_t>& src() { return src_; }
   AxisSink<std::uint32_t>& snk() { return snk_; }
+  AxilMaster<std::uint8_t>& axil() { return axil_; }
   std::uint32_t read(std::uint32_t a) { return axil_.read(a); }
   void write(std::uint32_t a, std::uint32_t v) { axil_.write(a, v); }
 
@@ -76,13 +82,26 @@ class SupportBench {
       if (!(status() & elas::regmap::STATUS_BUSY)) return;
     throw std::runtime_error("elas_support stays busy");
   }
-  // Configure, start, stream one frame buffer, return the output frame.
-  std::vector<std::uint32_t> run(const FrameBuffer& fb, const SupportParams& p) {
-    configure(fb.width, fb.height, p);
+  // Configure, queue the pixel beats (TLAST where given), START, wait for
+  // the output frame and BUSY low; returns the frame, STATUS and the
+  // counters, clears STATUS and checks the monitors.
+  SupportRun run(int width, int height, const SupportParams& p, const std::vector<Beat<std::uint32_t>>& pix) {
+    configure(width, height, p);
     start();
-    src_.push_frame(fb.words);
-    return wait_frame(budget(fb.width, fb.height) * 40 + 10000);
+    for (const auto& b : pix) src_.push(b.data, b.last);
+    SupportRun res;
+    res.beats = wait_frame(budget(width, height) * 40 + 10000);
+    wait_idle();
+    read_core_counters(res, [this](std::uint32_t a) { return read(a); });
+    clear_status();
+    check_monitors();
+    return res;
   }
+  // A well-formed frame.
+  SupportRun run(const FrameBuffer& fb, const SupportParams& p) {
+    return run(fb.width, fb.height, p, frame_beats(fb.words));
+  }
+  void check_monitors() const { require_no_violations(snk_.violations(), "m_axis_sup", axil_.violations()); }
   // SPEC §10 bound for one frame without back-pressure (Ws = 9, q = 4),
   // plus D for the support left-right check's delay.
   std::uint64_t budget(int w, int h, int rs = 4, int q = 4) const {

@@ -12,6 +12,7 @@
 #include <vector>
 
 #include "Vsupport128.h"
+#include "Vsupport16.h"
 #include "Vsupport64.h"
 #include "elas/synth_scene.hpp"
 #include "support_tb.hpp"
@@ -66,24 +67,30 @@ elas::FrameBuffer synth_frame(int w, int h, std::uint32_t seed) {
   return elas::make_frame_buffer(l, rt);
 }
 
+// One frame through SupportBench::run: the records beat for beat, DONE
+// alone in STATUS, POINTS = the records (the monitors are checked by run).
 template <class M>
-void check_frame(SupportBench<M>& tb, const elas::FrameBuffer& fb, const elas::SupportParams& p,
-                 const elas::SynthParams& s) {
+SupportRun check_frame(SupportBench<M>& tb, const elas::FrameBuffer& fb, const elas::SupportParams& p,
+                       const elas::SynthParams& s) {
   const std::vector<std::uint32_t> want = expected_records(fb, p, s);
-  const std::vector<std::uint32_t> got = tb.run(fb, p);
+  const SupportRun got = tb.run(fb, p);
   INFO("frame " << fb.width << "x" << fb.height << ", " << want.size() - 1 << " expected records");
-  REQUIRE(got.size() == want.size());
+  REQUIRE(got.beats.size() == want.size());
   for (std::size_t i = 0; i < want.size(); ++i) {
     INFO("beat " << i);
-    REQUIRE(got[i] == want[i]);
+    REQUIRE(got.beats[i] == want[i]);
   }
-  REQUIRE(tb.snk().violations().empty());
+  CHECK(got.status == r::STATUS_DONE);
+  CHECK(got.points == want.size() - 1);
+  return got;
 }
 
 }  // namespace
 
-TEST_CASE("support D=64: registers read back over AXI-Lite", "[support][regs]") {
+TEST_CASE("support D=64: registers read back over AXI-Lite, AW/W skew and B/R back-pressure", "[support][regs]") {
   SupportBench<Vsupport64> tb;
+  // W before, with or after AW; BREADY / RREADY low half the time.
+  tb.axil().set_timing(skewed_axil_timing(3));
   REQUIRE(tb.read(r::REG_ID) == r::ID_SUPPORT);
   REQUIRE(tb.read(r::REG_VERSION) == r::VERSION);
   REQUIRE(tb.read(r::REG_MAX_WIDTH) == 128);
@@ -121,6 +128,17 @@ TEST_CASE("support D=64: registers read back over AXI-Lite", "[support][regs]") 
   REQUIRE(tb.read(r::REG_SUPPORT_LR_EN) == 1);
   tb.write(r::REG_SUPPORT_LR_THRESH, 0x1FFu);  // eight bits stored
   REQUIRE(tb.read(r::REG_SUPPORT_LR_THRESH) == 0xFF);
+  // STATUS is W1C: a refused START sets ERR_CONFIG, writing other bits keeps it.
+  tb.write(r::REG_WIDTH, 3);
+  tb.start();
+  REQUIRE(tb.wait_frame(1000) == std::vector<std::uint32_t>{elas::make_trailer(0)});
+  REQUIRE(tb.status() == r::STATUS_ERR_CONFIG);
+  tb.write(r::REG_STATUS, r::STATUS_DONE);
+  REQUIRE(tb.status() == r::STATUS_ERR_CONFIG);
+  tb.write(r::REG_STATUS, r::STATUS_ERR_CONFIG);
+  REQUIRE(tb.status() == 0);
+  REQUIRE(tb.axil().response_stalls() > 20);  // the back-pressure happened
+  REQUIRE(tb.axil().violations().empty());
 }
 
 TEST_CASE("support D=64: frames of many sizes, bit-exact with F1..F4", "[support][sizes]") {
@@ -131,8 +149,6 @@ TEST_CASE("support D=64: frames of many sizes, bit-exact with F1..F4", "[support
   for (const auto& [w, h] : sizes) {
     const elas::FrameBuffer fb = textured_frame(w, h, seed++, 32);
     check_frame(tb, fb, params_for(64), kSynth64);
-    REQUIRE((tb.status() & r::STATUS_DONE) != 0);
-    tb.clear_status();
   }
   REQUIRE(tb.read(r::REG_FRAMES) == sizes.size());
   // WIDTH = MaxWidth with a structured scene and many points
@@ -142,6 +158,53 @@ TEST_CASE("support D=64: frames of many sizes, bit-exact with F1..F4", "[support
   REQUIRE(want.size() > 50);  // the test must see points
   check_frame(tb, fb, p, kSynth64);
   REQUIRE(tb.read(r::REG_POINTS) == want.size() - 1);
+}
+
+TEST_CASE("support D=64: WIDTH = MaxWidth, HEIGHT = MaxHeight, bit-exact", "[support][sizes]") {
+  SupportBench<Vsupport64> tb(3, 0.9, 0.9);
+  check_frame(tb, synth_frame(128, 128, 41), params_for(64), kSynth64);
+  check_frame(tb, textured_frame(128, 128, 42, 48), params_for(64), kSynth64);
+}
+
+namespace {
+// Every interior position a support point: noise texture, the right view
+// the left one shifted by 3 pixels, the consistency filter open.
+elas::FrameBuffer dense_points_frame(int w, int h, std::uint32_t seed) {
+  std::mt19937 rng(seed);
+  elas::ImageU8 left(w, h), right(w, h);
+  for (auto& p : left.px) p = static_cast<std::uint8_t>(rng());
+  for (int y = 0; y < h; ++y)
+    for (int x = 0; x < w; ++x) right.at(x, y) = x + 3 < w ? left.at(x + 3, y) : static_cast<std::uint8_t>(rng());
+  return elas::make_frame_buffer(left, right);
+}
+}  // namespace
+
+TEST_CASE("support D=16 (MaxWidth 512, MaxHeight 4095): the largest frame; the trailer saturates at 0xFFFFF",
+          "[support][sizes][saturation]") {
+  // WIDTH = MaxWidth, HEIGHT = MaxHeight: every line-buffer address is
+  // written 4095 times, the row counters reach their largest value, and
+  // more than 0xFFFFF records come out: the trailer carries 0xFFFFF (SPEC
+  // §6), POINTS the true count.
+  const elas::SynthParams s = synth_of(16, 512, 4095);
+  SupportBench<Vsupport16> tb(5);
+  REQUIRE(tb.read(r::REG_MAX_WIDTH) == 512);
+  REQUIRE(tb.read(r::REG_MAX_HEIGHT) == 4095);
+  elas::SupportParams p = params_for(16);
+  p.min_support = 0;
+  p.incon_thresh = 255;
+  const elas::FrameBuffer fb = dense_points_frame(512, 4095, 51);
+  const std::vector<std::uint32_t> want = expected_records(fb, p, s);
+  REQUIRE(want.size() - 1 > 0xFFFFFu);
+  REQUIRE(want.back() == 0xFFFFFFFFu);
+  const SupportRun got = tb.run(fb, p);
+  REQUIRE(got.beats.size() == want.size());
+  REQUIRE(got.beats == want);
+  CHECK(got.status == r::STATUS_DONE);
+  CHECK(got.points == want.size() - 1);
+  CHECK(got.frames == 1);
+  // The next frame starts from a zero count.
+  const elas::FrameBuffer small = synth_frame(100, 40, 52);
+  check_frame(tb, small, params_for(16), s);
 }
 
 TEST_CASE("support D=64: run-time parameters (ratio, shift-sum, M2_EXCL, filters, DISP_NUM)", "[support][params]") {
@@ -283,8 +346,9 @@ TEST_CASE("support D=64: bad frames set their STATUS bit, end with TLAST, next f
   }
   tb.clear_status();
   REQUIRE(tb.status() == 0);
-  REQUIRE(tb.run(good, p) == want_good);
-  REQUIRE(tb.status() == r::STATUS_DONE);
+  const SupportRun next = tb.run(good, p);
+  REQUIRE(next.beats == want_good);
+  REQUIRE(next.status == r::STATUS_DONE);
 }
 
 TEST_CASE("support D=64: a reset (system or CTRL.SOFT_RESET) in the middle of a frame recovers", "[support][reset]") {
@@ -349,7 +413,7 @@ TEST_CASE("support D=64: cycle budget, counters and the level interrupt", "[supp
   }
 }
 
-TEST_CASE("support D=128 (MaxWidth 2048): synthetic scene, defaults", "[support][d128]") {
+TEST_CASE("support D=128 (MaxWidth 2048): synthetic scene, defaults", "[support][frames]") {
   SupportBench<Vsupport128> tb(9, 0.9, 0.8);
   REQUIRE(tb.read(r::REG_NUM_DISP) == 128);
   REQUIRE(tb.read(r::REG_MAX_WIDTH) == 2048);
@@ -373,7 +437,7 @@ TEST_CASE("support D=128 (MaxWidth 2048): synthetic scene, defaults", "[support]
 #ifdef ELAS_HAVE_CV
 #include "image_io.hpp"
 
-TEST_CASE("support D=128: real images (Middlebury tsukuba, cones)", "[support][d128][real]") {
+TEST_CASE("support D=128: real images (Middlebury tsukuba, cones)", "[support][real]") {
   SupportBench<Vsupport128> tb;
   const std::string root = std::string(ELAS_SHARED_DIR) + "/datasets/";
   struct Pair {
@@ -416,4 +480,129 @@ TEST_CASE("support: the first frame after reset is exact with random power-up st
     }
   }
   Verilated::randReset(0);
+}
+
+// ---- random stress ----------------------------------------------------------
+
+namespace {
+
+// Random valid run-time registers of the D = 64 build.
+elas::SupportParams random_support_params(std::mt19937_64& rng) {
+  auto uni = [&rng](int lo, int hi) { return std::uniform_int_distribution<int>(lo, hi)(rng); };
+  elas::SupportParams p = params_for(64);
+  if (uni(0, 3) == 0) return p;  // the defaults
+  p.disp_num = uni(0, 2) ? uni(16, 64) : 64;
+  p.min_candidates = uni(0, 2) ? uni(2, 16) : uni(2, 64);
+  p.m2_excl = uni(0, 2);
+  p.ratio = uni(0, 3) == 0 ? 0 : uni(0, 1) ? 205 : uni(0, 255);
+  p.lr_en = uni(0, 3) != 0;
+  p.lr_thresh = uni(0, 3) ? uni(0, 2) : uni(0, 255);
+  p.incon_thresh = uni(0, 3) ? uni(0, 3) : uni(0, 255);
+  p.min_support = uni(0, 3) ? uni(1, 20) : uni(0, 81);
+  p.redun_dist = uni(0, 1) ? 0 : uni(1, 8);
+  p.redun_thresh = uni(0, 1) ? uni(0, 2) : uni(0, 255);
+  return p;
+}
+
+// A START the D = 64 build must refuse (SPEC §10): one register out of range.
+void make_invalid(int& w, int& h, elas::SupportParams& p, std::mt19937_64& rng) {
+  switch (std::uniform_int_distribution<int>(0, 8)(rng)) {
+    case 0: w = std::uniform_int_distribution<int>(0, 8)(rng); break;
+    case 1: w = std::uniform_int_distribution<int>(129, 4095)(rng); break;
+    case 2: h = std::uniform_int_distribution<int>(0, 8)(rng); break;
+    case 3: h = std::uniform_int_distribution<int>(129, 4095)(rng); break;
+    case 4: p.disp_num = std::uniform_int_distribution<int>(0, 15)(rng); break;
+    case 5: p.disp_num = std::uniform_int_distribution<int>(65, 255)(rng); break;
+    case 6: p.min_candidates = std::uniform_int_distribution<int>(0, 1)(rng) ? 1 : 65; break;
+    case 7: p.m2_excl = 3; break;
+    default: p.redun_dist = std::uniform_int_distribution<int>(9, 15)(rng); break;
+  }
+}
+
+struct StressCounts {
+  int frames = 0, short_frames = 0, long_frames = 0, refused = 0;
+  std::size_t records = 0;
+};
+
+// `frames` random frames back to back on one D = 64 core: random sizes up
+// to MaxWidth, random registers, TVALID / TREADY duty cycles and AXI-Lite
+// timing per frame, and one frame in eight bad (short, long, or refused at
+// START). Every output beat, STATUS and POINTS / FRAMES checked.
+StressCounts support_stress(int frames, std::uint64_t seed) {
+  SupportBench<Vsupport64> tb(seed);
+  std::mt19937_64 rng(seed);
+  auto uni = [&rng](int lo, int hi) { return std::uniform_int_distribution<int>(lo, hi)(rng); };
+  const double rates[] = {1.0, 1.0, 0.9, 0.7, 0.5, 0.3};
+  StressCounts n;
+  std::uint32_t done = 0;  // FRAMES so far
+  for (int f = 0; f < frames; ++f) {
+    tb.src().set_valid_prob(rates[uni(0, 5)]);
+    tb.snk().set_ready_prob(rates[uni(0, 5)]);
+    tb.axil().set_timing(uni(0, 1) ? AxilTiming{} : skewed_axil_timing(seed * 1000003 + static_cast<std::uint64_t>(f)));
+    int w = uni(0, 15) == 0 ? 128 : uni(9, 64), h = uni(9, uni(0, 7) == 0 ? 48 : 24);
+    elas::SupportParams p = random_support_params(rng);
+    elas::FrameBuffer fb = uni(0, 1) ? synth_frame(w, h, static_cast<std::uint32_t>(rng()))
+                                     : textured_frame(w, h, static_cast<std::uint32_t>(rng()), uni(4, p.disp_num));
+    const int kind = uni(0, 23);  // 0: short, 1: long, 2: refused, else well-formed
+    INFO("stress frame " << f << " (seed " << seed << "): " << w << "x" << h << " kind " << kind
+                         << " DISP_NUM " << p.disp_num << " MIN_CAND " << p.min_candidates << " LR "
+                         << p.lr_en << "/" << p.lr_thresh << " REDUN " << p.redun_dist);
+    std::vector<Beat<std::uint32_t>> pix = frame_beats(fb.words);
+    std::uint32_t want_status = r::STATUS_DONE;
+    if (kind == 0) {  // early TLAST: the missing pixels are zeros
+      const std::size_t k = static_cast<std::size_t>(uni(1, static_cast<int>(pix.size()) - 1));
+      pix.resize(k);
+      pix.back().last = true;
+      std::fill(fb.words.begin() + static_cast<std::ptrdiff_t>(k), fb.words.end(), 0u);
+      want_status |= r::STATUS_ERR_SHORT;
+      ++n.short_frames;
+    } else if (kind == 1) {  // no TLAST on the last pixel: extra beats dropped up to TLAST
+      pix.back().last = false;
+      for (int e = uni(1, 40); e > 0; --e) pix.push_back({static_cast<std::uint32_t>(rng()), false});
+      pix.back().last = true;
+      want_status |= r::STATUS_ERR_LONG;
+      ++n.long_frames;
+    } else if (kind == 2) {  // refused: no beat consumed, the trailer alone
+      make_invalid(w, h, p, rng);
+      pix.clear();
+      want_status = r::STATUS_ERR_CONFIG;
+      ++n.refused;
+    }
+    const std::vector<std::uint32_t> want =
+        kind == 2 ? std::vector<std::uint32_t>{elas::make_trailer(0)} : expected_records(fb, p, kSynth64);
+    const SupportRun got = tb.run(w, h, p, pix);
+    REQUIRE(got.beats == want);
+    REQUIRE(got.status == want_status);
+    if (kind != 2) {
+      ++done;
+      REQUIRE(got.points == want.size() - 1);
+      REQUIRE(got.cycles >= static_cast<std::uint32_t>(w * h));
+    }
+    REQUIRE(got.frames == done);
+    if (kind == 1) tb.sim().run_until([&] { return tb.src().idle(); }, 10000, "drop of the extra beats");
+    n.records += want.size() - 1;
+    ++n.frames;
+  }
+  return n;
+}
+
+}  // namespace
+
+TEST_CASE("support D=64: 1,000 random frames, duty cycles, AXI-Lite skew, bad frames mixed in", "[support][stress]") {
+  const StressCounts n = support_stress(1000, 17);
+  CHECK(n.frames == 1000);
+  // The mix really has bad frames of every kind and records to compare.
+  CHECK(n.short_frames > 20);
+  CHECK(n.long_frames > 20);
+  CHECK(n.refused > 20);
+  CHECK(n.records > 20000);
+}
+
+TEST_CASE("support D=64: 20,000 random frames, duty cycles, AXI-Lite skew, bad frames mixed in",
+          "[support][stress][long]") {
+  const StressCounts n = support_stress(20000, 23);
+  CHECK(n.frames == 20000);
+  CHECK(n.short_frames > 400);
+  CHECK(n.long_frames > 400);
+  CHECK(n.refused > 400);
 }

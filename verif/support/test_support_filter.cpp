@@ -69,7 +69,7 @@ elas::SparseMap random_support(int w, int h, std::mt19937& rng, double density, 
 
 }  // namespace
 
-TEST_CASE("consistency_window + redundancy_check match consistency_filter + redundancy_filter", "[support][filter]") {
+TEST_CASE("consistency_window + redundancy_check match consistency_filter + redundancy_filter", "[support][block]") {
   std::mt19937 rng(17);
   struct Case {
     int w, h;

@@ -53,7 +53,7 @@ FrameBuffer textured(int w, int h, std::uint32_t seed) {
 
 }  // namespace
 
-TEST_CASE("elas_support_wrap: every parameter reaches the core", "[wrap][support]") {
+TEST_CASE("elas_support_wrap: every parameter reaches the core", "[wrap][support][regs]") {
   SupportBench<Vsupport_wrap> tb;
   CHECK(tb.read(r::REG_ID) == r::ID_SUPPORT);
   CHECK(tb.read(r::REG_VERSION) == r::VERSION);
@@ -66,7 +66,7 @@ TEST_CASE("elas_support_wrap: every parameter reaches the core", "[wrap][support
   CHECK(tb.read(r::REG_DISP_NUM) == kSupD);  // reset value: D
 }
 
-TEST_CASE("elas_support_wrap: frames bit-exact through the wrapper, TKEEP and the interrupt", "[wrap][support]") {
+TEST_CASE("elas_support_wrap: frames bit-exact through the wrapper, TKEEP and the interrupt", "[wrap][support][frames]") {
   const SynthParams s = support_synth();
   SupportParams p;
   p.window = kSupWindow;
@@ -82,8 +82,12 @@ TEST_CASE("elas_support_wrap: frames bit-exact through the wrapper, TKEEP and th
       const FrameBuffer fb = textured(w, h, 11 + i);
       const std::vector<std::uint32_t> want = expected_records(fb, p, s);
       CHECK(tb.model().irq_o == 0);
-      const std::vector<std::uint32_t> got = tb.run(fb, p);
-      REQUIRE(got == want);
+      // Not run(): the interrupt is checked before STATUS is cleared.
+      tb.configure(fb.width, fb.height, p);
+      tb.start();
+      tb.src().push_frame(fb.words);
+      REQUIRE(tb.wait_frame(100ull * w * h + 100000) == want);
+      tb.check_monitors();
       points += want.size() - 1;
       CHECK(tb.model().m_axis_sup_tkeep == 0xF);
       tb.sim().step(4);
@@ -98,7 +102,7 @@ TEST_CASE("elas_support_wrap: frames bit-exact through the wrapper, TKEEP and th
   }
 }
 
-TEST_CASE("elas_dense_wrap: every parameter reaches the core", "[wrap][dense]") {
+TEST_CASE("elas_dense_wrap: every parameter reaches the core", "[wrap][dense][regs]") {
   DenseBench<Vdense_wrap> tb(3);
   CHECK(tb.read(r::REG_ID) == r::ID_DENSE);
   CHECK(tb.read(r::REG_VERSION) == r::VERSION);
@@ -114,7 +118,7 @@ TEST_CASE("elas_dense_wrap: every parameter reaches the core", "[wrap][dense]") 
   for (int i = 0; i < 8; ++i) CHECK(tb.read(r::REG_PEN0 + 4u * i) == static_cast<std::uint32_t>(def.pen[i]));
 }
 
-TEST_CASE("elas_dense_wrap: frames bit-exact through the wrapper, TKEEP and the interrupt", "[wrap][dense]") {
+TEST_CASE("elas_dense_wrap: frames bit-exact through the wrapper, TKEEP and the interrupt", "[wrap][dense][frames]") {
   DenseBench<Vdense_wrap> tb(5);
   FrameGen gen(9, kDenD);
   tb.write(r::REG_IRQ_EN, r::STATUS_DONE);
@@ -128,8 +132,8 @@ TEST_CASE("elas_dense_wrap: frames bit-exact through the wrapper, TKEEP and the 
     INFO(w << "x" << h << " G " << f.params.grid_size);
     const std::vector<std::uint16_t> want = reference_disp(f);
     tb.configure(f.width, f.height, f.params);
-    for (const auto& b : DenseBench<Vdense_wrap>::beats_of(f.fb.words)) tb.pix().push(b.data, b.last);
-    for (const auto& b : DenseBench<Vdense_wrap>::beats_of(f.grid.beats())) tb.grid().push(b.data, b.last);
+    for (const auto& b : frame_beats(f.fb.words)) tb.pix().push(b.data, b.last);
+    for (const auto& b : frame_beats(f.grid.beats())) tb.grid().push(b.data, b.last);
     CHECK(tb.model().irq_o == 0);
     tb.write(r::REG_CTRL, r::CTRL_START);
     tb.sim().run_until([&] { return tb.out().has_frame(); }, 60ull * w * h + 200000, "dense output frame");
