@@ -19,13 +19,18 @@
 #     of 80 and of 24 bits (every field packing case: fields straddle DSP
 #     slices), SAT over latency + 2 cycles.
 # Yosys defines SYNTHESIS by default: -nosynthesis reads the behavioural one.
-# Usage: scripts/check-primitives-equiv.sh [--quick]   (exit 0 = all equivalent)
-#   --quick skips the 80-bit popcount_array proof (minutes; run by
-#   `make check-primitives`); ctest runs the quick set.
+# Usage: scripts/check-primitives-equiv.sh [--quick | --wide]   (exit 0 = all equivalent)
+#   --quick: every proof but the 80-bit popcount_array one (ctest
+#   rtl.primitives_equiv, about 2 min of CPU); --wide: that one alone (the
+#   support core's census width; ctest rtl.primitives_equiv_80bit, about
+#   6 min of CPU, started first so that it overlaps the other tests); no
+#   option: all (`make check-primitives`).
 set -euo pipefail
 root=$(cd "$(dirname "$0")/.." && pwd)
 cells=${YOSYS_DATDIR:-/usr/share/yosys}/xilinx/cells_sim.v
 [[ -f "$cells" ]] || { echo "check-primitives-equiv: $cells not found"; exit 1; }
+mode=${1:-all}
+case $mode in all|--quick|--wide) ;; *) echo "check-primitives-equiv: unknown option '$mode' (--quick or --wide)"; exit 2 ;; esac
 
 check() {  # module, files, steps, [chparam args], label
   local top=$1 file=$2 steps=$3 params=$4 label=$5
@@ -51,17 +56,19 @@ check() {  # module, files, steps, [chparam args], label
   fi
 }
 
+c=$root/rtl/common
+pa="$c/dsp_alu48.sv $c/simd_add.sv $c/xor_full_adder.sv $c/popcount_array.sv"
+if [[ $mode != --quick ]]; then
+  check popcount_array "$pa" 8 "-chparam Lanes 3 -chparam Width 80 -chparam UserWidth 1" "popcount_array 3 x 80 bits (8 cycles)"
+fi
+[[ $mode == --wide ]] && exit 0
 check dsp_alu48 "$root/rtl/common/dsp_alu48.sv" 6 "-chparam InReg 0" "dsp_alu48 InReg=0 (6 cycles)"
 check dsp_alu48 "$root/rtl/common/dsp_alu48.sv" 6 "-chparam InReg 1" "dsp_alu48 InReg=1 (6 cycles)"
 check dsp_alu48 "$root/rtl/common/dsp_alu48.sv" 6 "-chparam InReg 0 -chparam Xor 1" "dsp_alu48 XOR InReg=0 (6 cycles)"
 check dsp_alu48 "$root/rtl/common/dsp_alu48.sv" 6 "-chparam InReg 1 -chparam Xor 1" "dsp_alu48 XOR InReg=1 (6 cycles)"
 check xor_full_adder "$root/rtl/common/xor_full_adder.sv" 1 "" "xor_full_adder (all 64 inputs)"
-c=$root/rtl/common
 sa="$c/dsp_alu48.sv $c/simd_add.sv"
 check simd_add "$sa" 3 "-chparam Fields 13 -chparam Width 9 -chparam InReg 0" "simd_add 13 x 9 bits (3 cycles)"
 check simd_add "$sa" 4 "-chparam Fields 17 -chparam Width 3 -chparam InReg 1" "simd_add InReg=1 17 x 3 bits (4 cycles)"
-pa="$c/dsp_alu48.sv $c/simd_add.sv $c/xor_full_adder.sv $c/popcount_array.sv"
 check popcount_array "$pa" 6 "-chparam Lanes 3 -chparam Width 24 -chparam UserWidth 1" "popcount_array 3 x 24 bits (6 cycles)"
 check popcount_array "$pa" 8 "-chparam Lanes 3 -chparam Width 24 -chparam UserWidth 1 -chparam DspXor 1" "popcount_array DspXor 3 x 24 bits (8 cycles)"
-[[ "${1:-}" == --quick ]] && exit 0
-check popcount_array "$pa" 8 "-chparam Lanes 3 -chparam Width 80 -chparam UserWidth 1" "popcount_array 3 x 80 bits (8 cycles)"

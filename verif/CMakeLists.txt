@@ -68,12 +68,19 @@ endforeach()
 
 # The RTL's vendor-primitive branches (what synthesis builds) against the
 # behavioural models simulated above: SAT proofs with Yosys's cell models.
-# A missing yosys fails under CI=true and skips elsewhere (need-tools.sh).
+# The whole set runs in `make test`: the 80-bit popcount_array proof (the
+# support core's census width, ~6 min of CPU) as a test of its own with a
+# high COST so that ctest starts it first, beside the others. A missing
+# yosys fails under CI=true and skips elsewhere (need-tools.sh).
 if(NOT CMAKE_CROSSCOMPILING)
   add_test(NAME rtl.primitives_equiv
            COMMAND bash ${CMAKE_SOURCE_DIR}/scripts/tests/need-tools.sh yosys --
                    bash ${CMAKE_SOURCE_DIR}/scripts/check-primitives-equiv.sh --quick)
-  set_tests_properties(rtl.primitives_equiv PROPERTIES SKIP_RETURN_CODE 77)
+  add_test(NAME rtl.primitives_equiv_80bit
+           COMMAND bash ${CMAKE_SOURCE_DIR}/scripts/tests/need-tools.sh yosys --
+                   bash ${CMAKE_SOURCE_DIR}/scripts/check-primitives-equiv.sh --wide)
+  set_tests_properties(rtl.primitives_equiv rtl.primitives_equiv_80bit PROPERTIES SKIP_RETURN_CODE 77)
+  set_tests_properties(rtl.primitives_equiv_80bit PROPERTIES COST 10000)
 endif()
 
 if(NOT CMAKE_CROSSCOMPILING)

@@ -173,6 +173,7 @@ TEST_CASE("elas_dense D=64: START while busy is queued and takes the new registe
   CHECK(tb.read(r::REG_CTRL) == 0);
   CHECK(tb.read(r::REG_FRAMES) == 2);
   CHECK(tb.read(r::REG_STATUS) == r::STATUS_DONE);
+  tb.check_monitors();
 }
 
 TEST_CASE("elas_dense D=64: throughput and cycle bound without stalls", "[dense][perf]") {
@@ -370,6 +371,7 @@ TEST_CASE("elas_dense D=64: a reset (system or CTRL.SOFT_RESET) in the middle of
       tb.sim().step(static_cast<std::uint64_t>(cut));
       tb.pix().clear();  // the DMAs are reset too
       tb.grid().clear();
+      tb.out().set_in_reset(true);  // a stalled output beat may vanish
       if (soft) {
         // Everything but the AXI-Lite front end, which answers throughout.
         tb.write(r::REG_CTRL, r::CTRL_SOFT_RESET);
@@ -378,6 +380,7 @@ TEST_CASE("elas_dense D=64: a reset (system or CTRL.SOFT_RESET) in the middle of
         tb.sim().reset();
       }
       tb.sim().run_until([&] { return (tb.read(r::REG_STATUS) & r::STATUS_BUSY) == 0; }, 2000, "BUSY low after reset");
+      tb.out().set_in_reset(false);
       tb.out().clear();  // a partial output frame
       CHECK(tb.read(r::REG_STATUS) == 0);
       CHECK(tb.read(r::REG_WIDTH) == 0);  // registers back to their reset values
@@ -416,7 +419,7 @@ TEST_CASE("elas_dense: the first frame after reset is exact at narrow widths, wi
 namespace {
 
 struct StressCounts {
-  int frames = 0, bad_streams = 0, refused = 0;
+  int frames = 0, bad_streams = 0, refused = 0, resets = 0;
   long long valid_pixels = 0;
 };
 
@@ -436,9 +439,10 @@ void make_invalid(FrameGen& gen, int& w, int& h, DenseParams& p) {
 
 // `frames` random frames back to back on one D = 64 core: random sizes
 // (WIDTH = MaxWidth among them), random registers, independent duty cycles
-// on the three streams, random AXI-Lite timing, and one frame in eight bad
-// (short/long pixel or grid stream, or refused at START). Every output
-// beat, STATUS and POINTS / FRAMES checked.
+// on the three streams, random AXI-Lite timing, one frame in eight bad
+// (short/long pixel or grid stream, or refused at START) and one in 24 cut
+// by a reset (rst_ni or CTRL.SOFT_RESET). Every output beat, STATUS and
+// POINTS / FRAMES checked.
 StressCounts dense_stress(int frames, std::uint64_t seed) {
   namespace rm = elas::regmap;
   DenseBench<Velas_dense64> tb(seed);
@@ -452,11 +456,30 @@ StressCounts dense_stress(int frames, std::uint64_t seed) {
     const bool wide = gen.uniform(0, 31) == 0;
     int w = wide ? 512 : gen.uniform(5, 72), h = wide ? gen.uniform(5, 8) : gen.uniform(5, gen.coin(0.1) ? 40 : 20);
     DenseFrame fr = gen.random_frame(w, h, kMaxGridCols64);
-    const int pick = gen.uniform(0, 23);  // 0..2 bad streams, 3 refused, else well-formed
+    const int pick = gen.uniform(0, 23);  // 0..2 bad streams, 3 refused, 4 reset mid-frame, else well-formed
     const int kind = pick <= 2 ? gen.uniform(FrameGen::kShortPix, FrameGen::kStreamKinds - 1) : FrameGen::kGood;
     INFO("stress frame " << f << " (seed " << seed << "): " << describe(fr) << ", stream kind " << kind
                          << (pick == 3 ? ", refused" : ""));
-    if (pick == 3) {
+    if (pick == 4) {  // rst_ni or CTRL.SOFT_RESET somewhere in the frame: registers and counters reset
+      tb.configure(w, h, fr.params);
+      for (auto x : fr.fb.words) tb.pix().push(x, false);
+      for (auto x : fr.grid.beats()) tb.grid().push(x, false);
+      tb.write(rm::REG_CTRL, rm::CTRL_START);
+      tb.sim().step(static_cast<std::uint64_t>(gen.uniform(0, w * h + 200)));
+      tb.pix().clear();  // the DMAs are reset too
+      tb.grid().clear();
+      // A reset ends the output transfer too: a stalled beat may vanish.
+      tb.out().set_in_reset(true);
+      if (gen.coin(0.5)) tb.write(rm::REG_CTRL, rm::CTRL_SOFT_RESET);
+      else tb.sim().reset();
+      tb.sim().run_until([&] { return (tb.read(rm::REG_STATUS) & rm::STATUS_BUSY) == 0; }, 2000, "BUSY low after reset");
+      tb.out().set_in_reset(false);
+      tb.out().clear();  // a partial output frame
+      REQUIRE(tb.read(rm::REG_STATUS) == 0);
+      REQUIRE(tb.read(rm::REG_FRAMES) == 0);
+      done = 0;
+      ++n.resets;
+    } else if (pick == 3) {
       DenseParams p = fr.params;
       make_invalid(gen, w, h, p);
       tb.configure(w, h, p);
@@ -498,6 +521,7 @@ TEST_CASE("elas_dense D=64: 1,000 random frames, duty cycles, AXI-Lite skew, bad
   CHECK(n.frames == 1000);
   CHECK(n.bad_streams > 60);  // the mix really has bad frames
   CHECK(n.refused > 20);
+  CHECK(n.resets > 20);
   CHECK(n.valid_pixels > 100000);
 }
 
@@ -507,4 +531,5 @@ TEST_CASE("elas_dense D=64: 20,000 random frames, duty cycles, AXI-Lite skew, ba
   CHECK(n.frames == 20000);
   CHECK(n.bad_streams > 1200);
   CHECK(n.refused > 400);
+  CHECK(n.resets > 400);
 }

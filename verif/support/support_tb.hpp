@@ -71,9 +71,11 @@ class SupportBench {
   std::uint32_t status() { return read(elas::regmap::REG_STATUS); }
   void clear_status() { write(elas::regmap::REG_STATUS, elas::regmap::STATUS_W1C_MASK); }
 
-  // Waits for the next complete output frame (TLAST); throws on timeout.
+  // Waits for the next complete output frame (TLAST); throws on timeout or
+  // on a protocol violation seen meanwhile.
   std::vector<std::uint32_t> wait_frame(std::uint64_t max_cycles) {
     sim_.run_until([this] { return snk_.has_frame(); }, max_cycles, "support output frame");
+    check_monitors();
     return snk_.take_frame();
   }
   // Waits until BUSY is low (polling over AXI-Lite).

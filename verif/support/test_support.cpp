@@ -363,6 +363,7 @@ TEST_CASE("support D=64: a reset (system or CTRL.SOFT_RESET) in the middle of a 
       tb.src().push_frame(fb.words);
       tb.sim().step(static_cast<std::uint64_t>(cut));
       tb.src().clear();  // the DMA is reset too
+      tb.snk().set_in_reset(true);  // a stalled output beat may vanish
       if (soft) {
         // Everything but the AXI-Lite front end, which answers throughout.
         tb.write(r::REG_CTRL, r::CTRL_SOFT_RESET);
@@ -371,6 +372,7 @@ TEST_CASE("support D=64: a reset (system or CTRL.SOFT_RESET) in the middle of a 
       } else {
         tb.reset();
       }
+      tb.snk().set_in_reset(false);
       tb.snk().clear();  // a partial output frame
       REQUIRE(tb.read(r::REG_STATUS) == 0);
       REQUIRE(tb.read(r::REG_WIDTH) == 0);  // registers are reset too
@@ -520,14 +522,15 @@ void make_invalid(int& w, int& h, elas::SupportParams& p, std::mt19937_64& rng) 
 }
 
 struct StressCounts {
-  int frames = 0, short_frames = 0, long_frames = 0, refused = 0;
+  int frames = 0, short_frames = 0, long_frames = 0, refused = 0, resets = 0;
   std::size_t records = 0;
 };
 
 // `frames` random frames back to back on one D = 64 core: random sizes up
 // to MaxWidth, random registers, TVALID / TREADY duty cycles and AXI-Lite
-// timing per frame, and one frame in eight bad (short, long, or refused at
-// START). Every output beat, STATUS and POINTS / FRAMES checked.
+// timing per frame, one frame in eight bad (short, long, or refused at
+// START) and one in 24 cut by a reset (rst_ni or CTRL.SOFT_RESET). Every
+// output beat, STATUS and POINTS / FRAMES checked.
 StressCounts support_stress(int frames, std::uint64_t seed) {
   SupportBench<Vsupport64> tb(seed);
   std::mt19937_64 rng(seed);
@@ -543,7 +546,7 @@ StressCounts support_stress(int frames, std::uint64_t seed) {
     elas::SupportParams p = random_support_params(rng);
     elas::FrameBuffer fb = uni(0, 1) ? synth_frame(w, h, static_cast<std::uint32_t>(rng()))
                                      : textured_frame(w, h, static_cast<std::uint32_t>(rng()), uni(4, p.disp_num));
-    const int kind = uni(0, 23);  // 0: short, 1: long, 2: refused, else well-formed
+    const int kind = uni(0, 23);  // 0: short, 1: long, 2: refused, 3: reset mid-frame, else well-formed
     INFO("stress frame " << f << " (seed " << seed << "): " << w << "x" << h << " kind " << kind
                          << " DISP_NUM " << p.disp_num << " MIN_CAND " << p.min_candidates << " LR "
                          << p.lr_en << "/" << p.lr_thresh << " REDUN " << p.redun_dist);
@@ -567,6 +570,28 @@ StressCounts support_stress(int frames, std::uint64_t seed) {
       pix.clear();
       want_status = r::STATUS_ERR_CONFIG;
       ++n.refused;
+    }
+    if (kind == 3) {  // rst_ni or CTRL.SOFT_RESET somewhere in the frame: registers and counters reset
+      tb.configure(w, h, p);
+      tb.start();
+      tb.src().push_frame(fb.words);
+      tb.sim().step(static_cast<std::uint64_t>(uni(0, w * h + 200)));
+      tb.src().clear();  // the DMA is reset too
+      tb.snk().set_in_reset(true);  // a reset ends the output transfer: a stalled beat may vanish
+      if (uni(0, 1)) {
+        tb.write(r::REG_CTRL, r::CTRL_SOFT_RESET);
+        tb.wait_idle();
+      } else {
+        tb.reset();
+      }
+      tb.snk().set_in_reset(false);
+      tb.snk().clear();  // a partial output frame
+      REQUIRE(tb.read(r::REG_STATUS) == 0);
+      REQUIRE(tb.read(r::REG_FRAMES) == 0);
+      done = 0;
+      ++n.resets;
+      ++n.frames;
+      continue;
     }
     const std::vector<std::uint32_t> want =
         kind == 2 ? std::vector<std::uint32_t>{elas::make_trailer(0)} : expected_records(fb, p, kSynth64);
@@ -595,6 +620,7 @@ TEST_CASE("support D=64: 1,000 random frames, duty cycles, AXI-Lite skew, bad fr
   CHECK(n.short_frames > 20);
   CHECK(n.long_frames > 20);
   CHECK(n.refused > 20);
+  CHECK(n.resets > 20);
   CHECK(n.records > 20000);
 }
 
@@ -605,4 +631,5 @@ TEST_CASE("support D=64: 20,000 random frames, duty cycles, AXI-Lite skew, bad f
   CHECK(n.short_frames > 400);
   CHECK(n.long_frames > 400);
   CHECK(n.refused > 400);
+  CHECK(n.resets > 400);
 }

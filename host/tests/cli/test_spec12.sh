@@ -4,7 +4,9 @@
 # (--no-support-lr --min-support 20 --grid 20), at v2.
 # Grid-only results are fully determined by the spec: they must equal the
 # independent model's figures to the printed precision. With the prior they
-# depend on the Delaunay's tie-breaks, so they must land close.
+# depend on the Delaunay's tie-breaks: the two error figures must land
+# within 0.01 points of SPEC's (measured: at most 0.01 apart), the density
+# within SPEC's printed precision (one decimal: 0.05; measured at most 0.04).
 # Evaluation as the independent model did it: rows without any estimate are
 # not filled (--no-column-fill), d = 0 is no estimate (KITTI PNG). The
 # project's stages beyond SPEC §9 (sub-pixel offset, median) are switched off:
@@ -64,18 +66,18 @@ for p in "${pairs[@]}"; do
   echo "$name v2.1: grid-only $xi % / $xe % / $xd % (SPEC: $gi / $ge / $gd)"
   read -r xd xe xi <<<"$(run "$name" "$d" "$l" "$r" "$gt" "$s")"
   echo "$name v2.1: with prior $xi % / $xe % / $xd % (SPEC: $pi / $pe / $pd)"
-  check "$name interpolated error" "$xi" "$pi" 0.3
-  check "$name error over estimates" "$xe" "$pe" 0.3
-  check "$name density" "$xd" "$pd" 1.0
+  check "$name interpolated error" "$xi" "$pi" 0.01
+  check "$name error over estimates" "$xe" "$pe" 0.01
+  check "$name density" "$xd" "$pd" 0.05
 
   # v2
   read -r _ _ xi <<<"$(run "$name-grid-v2" "$d" "$l" "$r" "$gt" "$s" --grid-only "${v2[@]}")"
   check "$name v2 grid-only interpolated error" "$xi" "$v2gi" 0.005
   read -r xd xe xi2 <<<"$(run "$name-v2" "$d" "$l" "$r" "$gt" "$s" "${v2[@]}")"
   echo "$name v2:   grid-only $xi %; with prior $xi2 % / $xe % / $xd % (SPEC: $v2gi; $v2pi / $v2pe / $v2pd)"
-  check "$name v2 interpolated error" "$xi2" "$v2pi" 0.3
-  check "$name v2 error over estimates" "$xe" "$v2pe" 0.3
-  check "$name v2 density" "$xd" "$v2pd" 1.0
+  check "$name v2 interpolated error" "$xi2" "$v2pi" 0.01
+  check "$name v2 error over estimates" "$xe" "$v2pe" 0.01
+  check "$name v2 density" "$xd" "$v2pd" 0.05
 done
 
 echo "$passes passed, $fails failed"
