@@ -28,7 +28,10 @@ endif()
 # docs/hardware-resources.md): its own model in the test program only.
 elas_verilate(elas_dense_tests TOP elas_dense PREFIX Velas_dense256 SOURCES ${ELAS_DENSE_RTL}
   ARGS -GNumDisp=256 -GLutLanes=192)
-catch_discover_tests(elas_dense_tests)
+# [long] cases (20,000-frame stress) carry the ctest label `long`: `make
+# test` leaves them out, `make test-long` runs them.
+catch_discover_tests(elas_dense_tests TEST_SPEC "~[long]")
+catch_discover_tests(elas_dense_tests TEST_SPEC "[long]" TEST_PREFIX "long: " PROPERTIES LABELS long)
 
 add_executable(elas_dense_block_tests test_dense_blocks.cpp)
 target_link_libraries(elas_dense_block_tests PRIVATE elas_verif_common elas_catch_main)
