@@ -43,6 +43,11 @@ add_subdirectory(host/driver)
 if(ELAS_BUILD_TESTS)
   find_package(Catch2 2 REQUIRED)
   include(Catch)
+  # Every ctest must run a test: a name with ';' is split in two by
+  # catch_discover_tests, and each half used to match nothing and pass.
+  function(elas_catch_discover_tests target)
+    catch_discover_tests(${target} EXTRA_ARGS --warn NoTests ${ARGN})
+  endfunction()
   add_library(elas_catch_main STATIC cmake/catch_main.cpp)
   target_link_libraries(elas_catch_main PUBLIC Catch2::Catch2)
 endif()
@@ -56,7 +61,9 @@ if(ELAS_BUILD_TOOLS)
   find_package(fmt REQUIRED)
   find_package(nlohmann_json 3 REQUIRED)
   add_subdirectory(host/cli)
-  add_subdirectory(bench)
+  if(NOT ELAS_SANITIZE)  # timing programs, no test runs them
+    add_subdirectory(bench)
+  endif()
 endif()
 
 if(ELAS_BUILD_TESTS)

@@ -40,17 +40,18 @@ test-long: deps verilate
 
 # ASan + UBSan (-fno-sanitize-recover: a finding fails its test) in its own
 # build directory: the host library, the CLI, their tests and the verilated
-# models of SAN_VERIF (verif/ subdirectories; the D = 128 synthesis-default
-# models of support/dense/soc take most of the build time, so the default
-# is the rtl/common blocks and the D = 64 support core: README.md, Testing).
+# tests of SAN_VERIF (verif/ subdirectories). The default, run by CI, is the
+# rtl/common blocks: the core models compiled with ASan cost more build time
+# than CI has (README.md, Testing); SAN_VERIF="common;support;dense" adds
+# the cores.
 SAN_BUILD ?= build-sanitize
-SAN_VERIF ?= common;support
+SAN_VERIF ?= common
 sanitize: deps
 	cmake -S . -B $(SAN_BUILD) $(CMAKE_GEN) -DCMAKE_BUILD_TYPE=RelWithDebInfo -DELAS_SANITIZE=ON \
 	  -DELAS_VERIF_SUBDIRS="$(SAN_VERIF)"
 	cmake --build $(SAN_BUILD) -j $(JOBS)
 	cd $(SAN_BUILD) && ASAN_OPTIONS=detect_leaks=1:abort_on_error=1 UBSAN_OPTIONS=print_stacktrace=1 \
-	  ctest --output-on-failure -j $(JOBS) -LE long
+	  ctest --output-on-failure -j $(JOBS) -LE long -E '^rtl\.'   # rtl.*: yosys/verilator runs, not our code
 
 # Only the tool: the verilated models are not needed for the demo.
 demo: deps configure

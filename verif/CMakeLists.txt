@@ -80,7 +80,9 @@ if(NOT CMAKE_CROSSCOMPILING)
            COMMAND bash ${CMAKE_SOURCE_DIR}/scripts/tests/need-tools.sh yosys --
                    bash ${CMAKE_SOURCE_DIR}/scripts/check-primitives-equiv.sh --wide)
   set_tests_properties(rtl.primitives_equiv rtl.primitives_equiv_80bit PROPERTIES SKIP_RETURN_CODE 77)
-  set_tests_properties(rtl.primitives_equiv_80bit PROPERTIES COST 10000)
+  # ~6 min of CPU; 25 min (ctest's default timeout) of wall were not enough
+  # on this machine at load 18.
+  set_tests_properties(rtl.primitives_equiv_80bit PROPERTIES COST 10000 TIMEOUT 5400)
 endif()
 
 if(NOT CMAKE_CROSSCOMPILING)

@@ -24,7 +24,7 @@ if(ELAS_BUILD_TESTS)
   add_executable(elas_board_tests test_board_io.cpp)
   target_link_libraries(elas_board_tests PRIVATE elas_board_io elas_catch_main)
   target_compile_options(elas_board_tests PRIVATE ${ELAS_WARNINGS})
-  catch_discover_tests(elas_board_tests)
+  elas_catch_discover_tests(elas_board_tests)
   # The tool end to end (under the cross emulator when cross-compiled).
   add_test(NAME cli.elas_board
            COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/test_board_cli.sh $<TARGET_FILE:elas-board>

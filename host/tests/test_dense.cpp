@@ -288,7 +288,7 @@ TEST_CASE("sub-pixel offset: the parabola vertex in sixteenths, rounded half up,
     }
 }
 
-TEST_CASE("dense: sub-pixel refinement needs both neighbours as candidates; SUBPIXEL_EN", "[dense][subpixel]") {
+TEST_CASE("dense: sub-pixel refinement needs both neighbours as candidates, SUBPIXEL_EN", "[dense][subpixel]") {
   Frame f(40, 20);
   std::vector<int> c(30, 20);
   c[6] = 12;

@@ -465,7 +465,7 @@ TEST_CASE("run_pipeline with the H2 bound: at most N points, from the kept ones,
   CHECK(r.prior_stats.pixels > w * h / 2);
 }
 
-TEST_CASE("run_pipeline: a flat frame is the trailer alone; options and errors", "[properties][pipeline]") {
+TEST_CASE("run_pipeline: a flat frame is the trailer alone, options and errors", "[properties][pipeline]") {
   const ImageU8 flat(40, 30, 128);
   PipelineParams p;
   set_disparities(p, 16);

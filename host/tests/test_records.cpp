@@ -54,7 +54,7 @@ TEST_CASE("unpack_records errors", "[records]") {
   CHECK_THROWS_AS(unpack_records({0xFFF00000u, 0xFFF00000u}, 8, 8), std::runtime_error);
 }
 
-TEST_CASE("points_of is raster order; max_record_words", "[records]") {
+TEST_CASE("points_of is raster order, max_record_words", "[records]") {
   SparseMap m(4, 3, kNone);
   m.at(3, 0) = 1;
   m.at(0, 2) = 2;

@@ -53,7 +53,7 @@ if(TARGET nlohmann_json::nlohmann_json AND ELAS_BUILD_TESTS)
   target_link_libraries(elas_hw_map_tests PRIVATE elas_hw_map nlohmann_json::nlohmann_json elas_catch_main)
   target_compile_options(elas_hw_map_tests PRIVATE ${ELAS_WARNINGS})
   target_compile_definitions(elas_hw_map_tests PRIVATE ELAS_HW_MAP_JSON="${CMAKE_SOURCE_DIR}/scripts/hw/address_map.json")
-  catch_discover_tests(elas_hw_map_tests TEST_PREFIX "hw.header: " PROPERTIES LABELS hw)
+  elas_catch_discover_tests(elas_hw_map_tests TEST_PREFIX "hw.header: " PROPERTIES LABELS hw)
 endif()
 
 elas_hw_test(make_vivado_without_vivado TOOLS make COMMAND bash ${T}/check-make-vivado.sh ${CMAKE_SOURCE_DIR})

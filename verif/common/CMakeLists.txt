@@ -35,6 +35,6 @@ elas_verilate(elas_verif_common_tests TOP lr_check PREFIX Vlr_check_dense16
   SOURCES ${C}/lr_check.sv ARGS -GNumDisp=16 -GCostWidth=9 -GMaxCost=279)
 elas_verilate(elas_verif_common_tests TOP lr_check PREFIX Vlr_check_support32
   SOURCES ${C}/lr_check.sv ARGS -GNumDisp=32 -GCostWidth=8 -GMaxCost=80)
-catch_discover_tests(elas_verif_common_tests)
+elas_catch_discover_tests(elas_verif_common_tests)
 # Verilator's runtime headers are not -Wextra clean: include them as system headers.
 target_include_directories(elas_verif_common_tests SYSTEM PRIVATE ${VERILATOR_ROOT}/include ${VERILATOR_ROOT}/include/vltstd)

@@ -25,8 +25,8 @@ if(TARGET elas_cv)
 endif()
 # [long] cases (20,000-frame stress) carry the ctest label `long`: `make
 # test` leaves them out, `make test-long` runs them.
-catch_discover_tests(elas_dense_tests TEST_SPEC "~[long]")
-catch_discover_tests(elas_dense_tests TEST_SPEC "[long]" TEST_PREFIX "long: " PROPERTIES LABELS long)
+elas_catch_discover_tests(elas_dense_tests TEST_SPEC "~[long]")
+elas_catch_discover_tests(elas_dense_tests TEST_SPEC "[long]" TEST_PREFIX "long: " PROPERTIES LABELS long)
 
 add_executable(elas_dense_block_tests test_dense_blocks.cpp)
 target_link_libraries(elas_dense_block_tests PRIVATE elas_verif_common elas_catch_main)
@@ -38,4 +38,4 @@ elas_verilate(elas_dense_block_tests TOP dense_subpixel PREFIX Vdense_subpixel
   SOURCES ${D}/dense_subpixel.sv ARGS -GNumDisp=32 -GCostDelay=5)
 elas_verilate(elas_dense_block_tests TOP median3x3 PREFIX Vmedian3x3
   SOURCES ${C}/median3x3.sv ARGS -GDataWidth=8 -GUserWidth=16)
-catch_discover_tests(elas_dense_block_tests)
+elas_catch_discover_tests(elas_dense_block_tests)

@@ -91,7 +91,7 @@ DenseFrame pipeline_frame(const ImageU8& left, const ImageU8& right, int d, int 
 
 }  // namespace
 
-TEST_CASE("elas_dense registers: identity, parameters, defaults, W1C; AW/W skew, B/R back-pressure", "[dense][regs]") {
+TEST_CASE("elas_dense registers: identity, parameters, defaults, W1C, with AW/W skew and B/R back-pressure", "[dense][regs]") {
   DenseBench<Velas_dense64> tb(1);
   // W before, with or after AW; BREADY / RREADY low half the time.
   tb.axil().set_timing(skewed_axil_timing(4));

@@ -29,8 +29,8 @@ if(TARGET elas_cv)
   target_compile_definitions(elas_soc_tests PRIVATE ELAS_SHARED_DIR="${CMAKE_SOURCE_DIR}/../shared")
   # [long] cases (cones, 5,000 stress frames) carry the ctest label `long`:
   # `make test` leaves them out, `make test-long` runs them.
-  catch_discover_tests(elas_soc_tests TEST_SPEC "~[long]")
-  catch_discover_tests(elas_soc_tests TEST_SPEC "[long]" TEST_PREFIX "long: " PROPERTIES LABELS long)
+  elas_catch_discover_tests(elas_soc_tests TEST_SPEC "~[long]")
+  elas_catch_discover_tests(elas_soc_tests TEST_SPEC "[long]" TEST_PREFIX "long: " PROPERTIES LABELS long)
 endif()
 
 # Whole frames through UioPlatform over a fake sysfs/dev tree, the SoC
@@ -42,7 +42,7 @@ if(TARGET elas_fake_uio)
   add_executable(elas_uio_frame_tests test_uio_frame.cpp)
   target_link_libraries(elas_uio_frame_tests PRIVATE elas_uio_emulator elas_catch_main)
   target_compile_options(elas_uio_frame_tests PRIVATE ${ELAS_WARNINGS})
-  catch_discover_tests(elas_uio_frame_tests)
+  elas_catch_discover_tests(elas_uio_frame_tests)
 endif()
 
 if(TARGET elas-soc)

@@ -135,7 +135,7 @@ TEST_CASE("pipeline: both buffer sets are carved before the first pass", "[soc][
   CHECK(plat.allocations() == 8);  // frame, records, grid, disp; frame.1, ...
 }
 
-TEST_CASE("pipeline: a pass that never completes stops the run naming it; the pairs recover", "[soc][pipeline]") {
+TEST_CASE("pipeline: a pass that never completes stops the run naming it, and the pairs recover", "[soc][pipeline]") {
   SimPlatform plat;
   DriverOptions o;
   o.timeout = std::chrono::milliseconds(2);

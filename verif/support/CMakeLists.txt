@@ -32,5 +32,5 @@ if(TARGET elas_cv)
 endif()
 # [long] cases (20,000-frame stress) carry the ctest label `long`: `make
 # test` leaves them out, `make test-long` runs them.
-catch_discover_tests(elas_support_tests TEST_SPEC "~[long]")
-catch_discover_tests(elas_support_tests TEST_SPEC "[long]" TEST_PREFIX "long: " PROPERTIES LABELS long)
+elas_catch_discover_tests(elas_support_tests TEST_SPEC "~[long]")
+elas_catch_discover_tests(elas_support_tests TEST_SPEC "[long]" TEST_PREFIX "long: " PROPERTIES LABELS long)

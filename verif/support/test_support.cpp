@@ -179,7 +179,7 @@ elas::FrameBuffer dense_points_frame(int w, int h, std::uint32_t seed) {
 }
 }  // namespace
 
-TEST_CASE("support D=16 (MaxWidth 512, MaxHeight 4095): the largest frame; the trailer saturates at 0xFFFFF",
+TEST_CASE("support D=16 (MaxWidth 512, MaxHeight 4095): the largest frame, the trailer saturated at 0xFFFFF",
           "[support][sizes][saturation]") {
   // WIDTH = MaxWidth, HEIGHT = MaxHeight: every line-buffer address is
   // written 4095 times, the row counters reach their largest value, and

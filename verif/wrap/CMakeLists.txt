@@ -17,4 +17,4 @@ elas_verilate(elas_wrap_tests TOP elas_support_wrap PREFIX Vsupport_wrap
 elas_verilate(elas_wrap_tests TOP elas_dense_wrap PREFIX Vdense_wrap
   SOURCES ${ELAS_DENSE_RTL} ${ELAS_RTL_DIR}/wrap/elas_dense_wrap.v
   ARGS -GMaxWidth=128 -GMaxHeight=50 -GNumDisp=32 -GDenseWindow=3 -GMaxGridCols=20 -GMaxPlaneRadius=5)
-catch_discover_tests(elas_wrap_tests)
+elas_catch_discover_tests(elas_wrap_tests)

@@ -49,7 +49,7 @@ TEST_CASE("row gaps take the smaller bounding value, row ends the nearest", "[ev
   CHECK(out.px == expect);
 }
 
-TEST_CASE("empty rows take the nearest filled row, ties upwards; optional", "[eval]") {
+TEST_CASE("empty rows take the nearest filled row, ties upwards, optional", "[eval]") {
   Image<float> in(3, 5, -1.f);
   in.at(1, 1) = 5;  // row 1 -> all 5
   in.at(0, 4) = 8;  // row 4 -> all 8

@@ -84,7 +84,7 @@ TEST_CASE("gap interpolation: mean across small steps, background across large o
   CHECK(c == std::vector<std::uint16_t>{32, 40, 48});
 }
 
-TEST_CASE("background fill: every pixel gets a value; an empty frame stays empty", "[post]") {
+TEST_CASE("background fill: every pixel gets a value, an empty frame stays empty", "[post]") {
   std::vector<std::uint16_t> d = {n, 160, n, n, 96, n};
   fill_background(d, 6, 1);
   CHECK(d == std::vector<std::uint16_t>{160, 160, 96, 96, 96, 96});
