@@ -36,5 +36,5 @@ elas_verilate(elas_support_tests TOP elas_support PREFIX Vsupport256 SOURCES ${E
   ARGS -GNumDisp=256 -GMaxWidth=2048 -GMaxHeight=2047)
 # [long] cases (20,000-frame stress) carry the ctest label `long`: `make
 # test` leaves them out, `make test-long` runs them.
-catch_discover_tests(elas_support_tests TEST_SPEC "~[long]")
-catch_discover_tests(elas_support_tests TEST_SPEC "[long]" TEST_PREFIX "long: " PROPERTIES LABELS long)
+elas_catch_discover_tests(elas_support_tests TEST_SPEC "~[long]")
+elas_catch_discover_tests(elas_support_tests TEST_SPEC "[long]" TEST_PREFIX "long: " PROPERTIES LABELS long)
