@@ -11,7 +11,7 @@ w=${1:?usage: check-resource-table.sh WORKDIR}
 rm -rf "$w"; mkdir -p "$w"
 est() {  # core dir-suffix lut ff ramb18 ramb36 dsp depth
   mkdir -p "$w/$1_w$2"
-  printf '{"top": "elas_%s", "lut": %d, "ff": %d, "ramb18": %d, "ramb36": %d, "dsp": %d, "lut_pct": 0, "ff_pct": 0, "bram_pct": 0, "depth": %d, "lutram": 12, "srl": 34, "yosys_seconds": 56}\n' \
+  printf '{"top": "elas_%s", "lut": %d, "ff": %d, "ramb18": %d, "ramb36": %d, "dsp": %d, "lut_pct": 6.48, "ff_pct": 5.4, "bram_pct": 2.2e0, "depth": %d, "lutram": 12, "srl": 34, "yosys_seconds": 56}\n' \
     "$1" "$3" "$4" "$5" "$6" "$7" "$8" > "$w/$1_w$2/elas_$1.json"
 }
 est support 7 12000 20000 1 10 250 7

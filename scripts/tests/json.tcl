@@ -1,6 +1,7 @@
 # A small JSON reader for the tests: objects -> dicts, arrays -> lists,
-# strings (with \" \\ \n \/ escapes), integers, true/false/null. Errors name
-# the offset of bad input.
+# strings (with \" \\ \n \/ escapes), numbers (integers, fractions,
+# exponents: scripts/synth-estimate.sh writes percentages), true/false/null.
+# Errors name the offset of bad input.
 namespace eval json {}
 
 proc json::parse {text} {
@@ -69,7 +70,7 @@ proc json::value {t iv} {
       error "json: unterminated string"
     }
     default {
-      if {[regexp -start $i {\A(-?[0-9]+)} $t -> num]} { incr i [string length $num]; return $num }
+      if {[regexp -start $i {\A(-?[0-9]+(?:\.[0-9]+)?(?:[eE][-+]?[0-9]+)?)} $t -> num]} { incr i [string length $num]; return $num }
       foreach {w v} {true 1 false 0 null {}} {
         if {[string range $t $i [expr {$i + [string length $w] - 1}]] eq $w} { incr i [string length $w]; return $v }
       }

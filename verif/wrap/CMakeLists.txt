@@ -1,7 +1,8 @@
 # The Verilog-2001 wrappers of rtl/wrap (the tops Vivado's IP integrator
 # instantiates) verilated with NON-default parameters: the parameters reach
 # the cores (identity registers) and the streams, registers and interrupt
-# pass through bit-exactly (the reference model), with the support and
+# pass through bit-exactly (the reference model; the dense wrapper with
+# LutLanes 20 of 32, the mixed DSP/LUT Hamming lanes), with the support and
 # dense benches of verif/support and verif/dense. The core sources are the
 # cores' source lists (rtl/<core>/elas_<core>.f) plus the wrapper.
 
@@ -16,5 +17,5 @@ elas_verilate(elas_wrap_tests TOP elas_support_wrap PREFIX Vsupport_wrap
   ARGS -GMaxWidth=64 -GMaxHeight=40 -GNumDisp=32 -GSupportWindow=7 -GInconWin=3 -GRedunDistMax=5)
 elas_verilate(elas_wrap_tests TOP elas_dense_wrap PREFIX Vdense_wrap
   SOURCES ${ELAS_DENSE_RTL} ${ELAS_RTL_DIR}/wrap/elas_dense_wrap.v
-  ARGS -GMaxWidth=128 -GMaxHeight=50 -GNumDisp=32 -GDenseWindow=3 -GMaxGridCols=20 -GMaxPlaneRadius=5)
+  ARGS -GMaxWidth=128 -GMaxHeight=50 -GNumDisp=32 -GDenseWindow=3 -GMaxGridCols=20 -GMaxPlaneRadius=5 -GLutLanes=20)
 catch_discover_tests(elas_wrap_tests)
