@@ -99,7 +99,13 @@ struct HostRun {
   double ms[kNumHostStages] = {};
   double total() const { return ms[0] + ms[1] + ms[2] + ms[3]; }
   std::size_t used = 0, triangles = 0;
+  // The bounded H2 rule: H1 and H2 in one pass, timed as one stage (ms[0];
+  // ms[1] is then the corners alone, not printed).
+  bool one_pass = false;
 };
+
+const char* stage_name(const HostRun& r, int k) { return r.one_pass && k == 0 ? "H1+H2 one pass" : kHostStages[k]; }
+bool stage_shown(const HostRun& r, int k) { return !(r.one_pass && k == 1); }
 
 // H1..H4 exactly as run_pipeline calls them, one thread, each stage timed.
 // callgrind: a callgrind dump after each stage (named after it), the
@@ -111,14 +117,23 @@ HostRun run_host(HostInput& h, const elas::PipelineParams& p, std::vector<elas::
   double t0 = thread_cpu_ms();
   const auto lap = [&](int k) {
     const double t1 = thread_cpu_ms();
-    if (callgrind) ELAS_CALLGRIND_DUMP(kHostStages[k]);
+    if (callgrind) ELAS_CALLGRIND_DUMP(stage_name(run, k));
     run.ms[k] = t1 - t0;
     t0 = t1;
   };
-  const elas::GridMasks grid = elas::build_grid(h.kept, h.width, h.height, p.dense.grid_size, p.dense.disp_num,
-                                                p.synth.num_disp, p.host.grid_diffusion);
-  lap(0);
-  std::vector<elas::SupportPoint> used = elas::subsample(h.kept, p.host, h.width, h.height);
+  elas::GridMasks grid;
+  std::vector<elas::SupportPoint> used;
+  run.one_pass = p.host.support_max_points > 0;
+  if (run.one_pass) {  // as run_host_stages: one pass
+    elas::build_grid_and_subsample(h.kept, h.width, h.height, p.dense.grid_size, p.dense.disp_num, p.synth.num_disp,
+                                   p.host, grid, used);
+    lap(0);
+  } else {
+    grid = elas::build_grid(h.kept, h.width, h.height, p.dense.grid_size, p.dense.disp_num, p.synth.num_disp,
+                            p.host.grid_diffusion);
+    lap(0);
+    used = elas::subsample(h.kept, p.host, h.width, h.height);
+  }
   if (p.host.corners) elas::add_corners(used, h.width, h.height);
   lap(1);
   elas::delaunay_triangulate(used, tris);
@@ -163,8 +178,9 @@ std::pair<int, int> parse_size(const std::string& s) {
 void print_host_table(const HostRun& r, nlohmann::json& out) {
   fmt::print("{:<24} {:>10} {:>12}\n", "stage", "here ms", "A9 est. ms");
   for (int k = 0; k < kNumHostStages; ++k) {
-    fmt::print("{:<24} {:>10.3f} {:>12.1f}\n", kHostStages[k], r.ms[k], r.ms[k] * kA9Factor);
-    out["host_ms"][kHostStages[k]] = r.ms[k];
+    if (!stage_shown(r, k)) continue;
+    fmt::print("{:<24} {:>10.3f} {:>12.1f}\n", stage_name(r, k), r.ms[k], r.ms[k] * kA9Factor);
+    out["host_ms"][stage_name(r, k)] = r.ms[k];
   }
   fmt::print("{:<24} {:>10.3f} {:>12.1f}\n", "H1..H4", r.total(), r.total() * kA9Factor);
   const double one = one_core_ms(r) * kA9Factor, two = two_core_ms(r) * kA9Factor;
@@ -231,8 +247,9 @@ int main(int argc, char** argv) {
                  sequence, w, h, sequence, disparities, rep);
       fmt::print("{:<24} {:>9} {:>9} {:>9}\n", "stage", "median", "p99", "max");
       for (int k = 0; k <= kNumHostStages; ++k) {
+        if (k < kNumHostStages && !stage_shown(worst, k)) continue;
         const auto& v = k < kNumHostStages ? stage[k] : per_frame;
-        const char* name = k < kNumHostStages ? kHostStages[k] : "H1..H4 per frame";
+        const char* name = k < kNumHostStages ? stage_name(worst, k) : "H1..H4 per frame";
         fmt::print("{:<24} {:>9.3f} {:>9.3f} {:>9.3f}\n", name, median(v), quantile(v, 0.99), quantile(v, 1.0));
         out["sequence"][name] = {{"median", median(v)}, {"p99", quantile(v, 0.99)}, {"max", quantile(v, 1.0)}};
       }

@@ -286,6 +286,7 @@ int run(const BoardOptions& o, const elas::PipelineParams& base) {
           FrameRow row = row_of(next, f.name, r.pipeline);
           row.hw = drv::frame_figures(r);
           finish(next, r.pipeline, std::move(row));
+          drivers.front()->recycle(std::move(r));
         });
       } else {
         drv::PipelineOptions po;
@@ -303,6 +304,7 @@ int run(const BoardOptions& o, const elas::PipelineParams& base) {
                 row.hw = drv::frame_figures(r.result);
                 row.timeline = r.timeline;
                 finish(r.index, r.result.pipeline, std::move(row));
+                ptrs[static_cast<std::size_t>(r.timeline.pair)]->recycle(std::move(r.result));
               });
         } catch (...) {
           failed = pipe.failed_frame();

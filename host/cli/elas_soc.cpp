@@ -200,6 +200,10 @@ BackendRun run_sim(const elas::PipelineInputs& in, elas::PipelineParams p, const
     throw UsageError(fmt::format("--incon-win {}: the simulated support core is built with INCON_WIN {} (PARAM_A)",
                                  p.synth.incon_win, hw.synth.incon_win));
   drv.configure(hw);
+  // Buffers and the frame's storage set up before the frame, as the board
+  // tool does at start-up: the frame's stage times are then the per-frame
+  // work of a stream, not first-touch page faults.
+  drv.reserve(in.left->width, in.left->height, 1);
   const auto t0 = std::chrono::steady_clock::now();
   const std::clock_t c0 = std::clock();
   elas::driver::DriverResult dr = drv.run_frame(in);

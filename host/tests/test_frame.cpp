@@ -65,6 +65,21 @@ TEST_CASE("frame buffer round trip of L, R and the prior", "[frame]") {
   for (std::size_t i = 0; i < fb.words.size(); ++i) CHECK((fb.words[i] >> 25) == 0u);  // other flag bits 0
 }
 
+TEST_CASE("make_frame_buffer into a used frame buffer equals a fresh one", "[frame]") {
+  ImageU8 l(7, 5), r(7, 5);
+  for (std::size_t i = 0; i < l.px.size(); ++i) {
+    l.px[i] = static_cast<std::uint8_t>(i * 13);
+    r.px[i] = static_cast<std::uint8_t>(255 - i * 7);
+  }
+  FrameBuffer fb = make_frame_buffer(ImageU8(9, 8), ImageU8(9, 8));
+  for (auto& w : fb.words) w = 0xFFFFFFFFu;  // a prior and stale pixels everywhere
+  make_frame_buffer(l, r, fb);
+  const FrameBuffer fresh = make_frame_buffer(l, r);
+  CHECK(fb.width == 7);
+  CHECK(fb.height == 5);
+  CHECK(fb.words == fresh.words);
+}
+
 TEST_CASE("frame buffer size mismatches throw", "[frame]") {
   CHECK_THROWS_WITH(make_frame_buffer(ImageU8(9, 7), ImageU8(9, 8)),
                     Catch::Contains("9x7") && Catch::Contains("9x8"));

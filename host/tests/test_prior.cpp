@@ -10,6 +10,7 @@
 
 #include "elas/delaunay.hpp"
 #include "elas/frame.hpp"
+#include "elas/grid.hpp"
 #include "elas/prior.hpp"
 
 using namespace elas;
@@ -135,6 +136,43 @@ TEST_CASE("H2 bound: at most N points, the smallest block size that keeps to it"
   HostParams spec;  // support_max_points = 0: SPEC §8's every K-th record
   const std::vector<SupportPoint> row{{0, 0, 1}, {1, 0, 1}, {2, 0, 1}, {3, 0, 1}, {4, 0, 1}, {5, 0, 1}, {6, 0, 1}, {7, 0, 1}, {8, 0, 1}};
   CHECK(subsample(row, spec, 9, 1) == subsample(row, 8));
+}
+
+TEST_CASE("H1 + H2 in one pass equal build_grid and subsample, and throw what they throw", "[prior][grid]") {
+  std::mt19937 rng(91);
+  for (int iter = 0; iter < 40; ++iter) {
+    const int w = std::uniform_int_distribution<int>(16, 300)(rng), h = std::uniform_int_distribution<int>(16, 160)(rng);
+    const auto pts = random_raster_points(rng, w, h, std::uniform_real_distribution<double>(0.01, 0.9)(rng));
+    HostParams hp;
+    hp.support_max_points = iter % 4 == 0 ? 0 : std::uniform_int_distribution<int>(2, 2000)(rng);
+    hp.grid_diffusion = iter % 3 == 0;
+    const int g = std::uniform_int_distribution<int>(4, 24)(rng), disp_num = std::uniform_int_distribution<int>(16, 128)(rng);
+    INFO("iteration " << iter << ": " << w << "x" << h << " N " << hp.support_max_points);
+    GridMasks grid;
+    std::vector<SupportPoint> used{{1, 2, 3}};  // replaced, not appended to
+    build_grid_and_subsample(pts, w, h, g, disp_num, 128, hp, grid, used);
+    CHECK(grid == build_grid(pts, w, h, g, disp_num, 128, hp.grid_diffusion));
+    CHECK(used == subsample(pts, hp, w, h));
+  }
+  HostParams hp;
+  hp.support_max_points = 100;
+  GridMasks grid;
+  std::vector<SupportPoint> used;
+  const auto same_error = [&](const std::vector<SupportPoint>& pts, const char* stage) {
+    std::string sequential;
+    try {
+      (void)build_grid(pts, 10, 10, 4, 64, 64, false);
+      (void)subsample(pts, hp, 10, 10);
+    } catch (const std::invalid_argument& e) {
+      sequential = e.what();
+    }
+    CHECK_THAT(sequential, Catch::Contains(stage));
+    CHECK_THROWS_WITH(build_grid_and_subsample(pts, 10, 10, 4, 64, 64, hp, grid, used), sequential);
+  };
+  same_error({{0, 5, 1}, {3, 4, 1}}, "subsample_cells");               // rows out of order
+  same_error({{5, 5, 1}, {3, 5, 1}}, "subsample_cells");               // columns out of order
+  same_error({{0, 5, 1}, {3, 4, 1}, {12, 6, 1}}, "build_grid");        // H1 refuses a later point first
+  same_error({{0, 1, 1}, {3, 4, 300}}, "build_grid");                  // d outside 0..255
 }
 
 TEST_CASE("subsample_cells rejects bad input", "[prior]") {

@@ -43,6 +43,21 @@ TEST_CASE("record stream: records in order, then the trailer", "[records]") {
   CHECK(unpack_records({0x00500103u, 0xFFF00009u}, 8, 10) == std::vector<SupportPoint>{{5, 1, 3}});
 }
 
+TEST_CASE("unpack_records into a vector reuses it and matches the value form", "[records]") {
+  const std::vector<SupportPoint> pts{{5, 1, 3}, {7, 1, 0}, {2, 9, 127}};
+  std::vector<SupportPoint> into(10, SupportPoint{1, 1, 1});  // stale content, more of it
+  unpack_records(pack_records(pts), 8, 10, into);
+  CHECK(into == pts);
+  unpack_records({0xFFF00000u}, 8, 10, into);
+  CHECK(into.empty());
+  // an error leaves no half-filled result
+  into = pts;
+  CHECK_THROWS_WITH(unpack_records({0x00100100u, 0x00800100u, 0xFFF00002u}, 8, 8, into), Catch::Contains("record 1"));
+  CHECK(into.empty());
+  // a trailer inside the stream is refused even when its x, y fit the frame
+  CHECK_THROWS_WITH(unpack_records({0xFFF00000u, 0xFFF00001u}, 4096, 4095, into), Catch::Contains("record 0"));
+}
+
 TEST_CASE("unpack_records errors", "[records]") {
   CHECK_THROWS_AS(unpack_records({}, 8, 8), std::runtime_error);
   CHECK_THROWS_WITH(unpack_records({0x00500103u}, 8, 8), Catch::Contains("trailer"));

@@ -122,10 +122,12 @@ TEST_CASE("sim SoC: synthetic and random frames of several sizes, bit-exact with
       p.support.disp_num = p.dense.disp_num = 48;
     }
     INFO("frame " << w << "x" << h);
-    const auto sim = soc.run(l, r, p);
+    auto sim = soc.run(l, r, p);
     require_same(sim.pipeline, run_ref(l, r, p));
     CHECK(sim.stats.support.points == sim.pipeline.kept.size());
     CHECK(sim.stats.dense.frames == k + 1);
+    // The next frame (another size) refills this one's vectors.
+    soc.drv.recycle(std::move(sim));
   }
   for (const auto& v : soc.plat.violations()) FAIL_CHECK("DMA model: " << v);
 }
@@ -209,6 +211,30 @@ TEST_CASE("sim SoC: buffers are allocated once per frame size and reused", "[soc
   CHECK(soc.plat.allocations() == m);
 }
 
+TEST_CASE("sim SoC: reserve() takes the buffers and a frame's storage ahead; recycled storage is reused", "[soc]") {
+  const elas::SynthScene a = elas::make_synth_scene(64, 40, 1);
+  Soc soc;
+  const PipelineParams p = soc.params();
+  soc.drv.configure(p);
+  soc.drv.reserve(64, 40, 1);
+  const int n = soc.plat.allocations();
+  CHECK(n == 4);
+  auto first = soc.run(a.left, a.right, p);
+  CHECK(soc.plat.allocations() == n);  // the frame allocated no buffer
+  const elas::PipelineResult ref = run_ref(a.left, a.right, p);
+  require_same(first.pipeline, ref);
+  // The reserved storage held a whole frame: the first frame's vectors are
+  // the ones reserve() sized (no reallocation on the way).
+  CHECK(first.pipeline.frame.words.capacity() == 64u * 40u);
+  const std::uint32_t* frame_words = first.pipeline.frame.words.data();
+  const elas::SupportPoint* kept = first.pipeline.kept.data();
+  soc.drv.recycle(std::move(first));
+  const auto second = soc.run(a.left, a.right, p);
+  CHECK(second.pipeline.frame.words.data() == frame_words);
+  CHECK(second.pipeline.kept.data() == kept);
+  require_same(second.pipeline, ref);
+}
+
 namespace {
 
 // Random frames back to back on one SoC with random memory wait states and
@@ -241,8 +267,9 @@ int stress(int frames, std::uint64_t seed) {
       r = shifted(l, rng, std::min(p.dense.disp_num - 1, w / 2));
     }
     INFO("stress frame " << f << ": " << w << "x" << h << " DISP_NUM " << p.dense.disp_num);
-    const auto sim = soc.run(l, r, p);
+    auto sim = soc.run(l, r, p);
     require_same(sim.pipeline, run_ref(l, r, p));
+    if (f % 2) soc.drv.recycle(std::move(sim));  // every other frame refills an earlier frame's storage
   }
   for (const auto& v : soc.plat.violations()) FAIL_CHECK("DMA model: " << v);
   return frames;

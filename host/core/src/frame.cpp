@@ -6,17 +6,24 @@
 namespace elas {
 
 FrameBuffer make_frame_buffer(const ImageU8& left, const ImageU8& right) {
+  FrameBuffer fb;
+  make_frame_buffer(left, right, fb);
+  return fb;
+}
+
+void make_frame_buffer(const ImageU8& left, const ImageU8& right, FrameBuffer& fb) {
   if (left.width != right.width || left.height != right.height)
     throw std::invalid_argument("left image is " + std::to_string(left.width) + "x" + std::to_string(left.height) +
                                 " but right image is " + std::to_string(right.width) + "x" +
                                 std::to_string(right.height));
-  FrameBuffer fb;
   fb.width = left.width;
   fb.height = left.height;
   fb.words.resize(left.size());
-  for (std::size_t i = 0; i < left.size(); ++i)
-    fb.words[i] = static_cast<std::uint32_t>(left.px[i]) | (static_cast<std::uint32_t>(right.px[i]) << 8);
-  return fb;
+  std::uint32_t* out = fb.words.data();
+  const std::uint8_t* l = left.px.data();
+  const std::uint8_t* r = right.px.data();
+  for (std::size_t i = 0, n = left.size(); i < n; ++i)
+    out[i] = static_cast<std::uint32_t>(l[i]) | (static_cast<std::uint32_t>(r[i]) << 8);
 }
 
 void set_prior(FrameBuffer& fb, const SparseMap& prior) {

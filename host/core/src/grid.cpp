@@ -5,6 +5,8 @@
 #include <string>
 
 #include "elas/params.hpp"
+#include "elas/prior.hpp"
+#include "host_pass.hpp"
 
 namespace elas {
 
@@ -26,47 +28,75 @@ GridMasks::GridMasks(int width, int height, int grid_size, int num_disp)
 GridMasks build_grid(const std::vector<SupportPoint>& pts, int width, int height, int grid_size, int disp_num,
                      int num_disp, bool diffusion) {
   GridMasks g(width, height, grid_size, num_disp);
-  const int words = g.words_per_cell();
-  // Per column, the offset of its cell within a row of cells (no division
-  // per point); per disparity, the word and the bits d-1, d, d+1 (clamped)
-  // as at most two masks, the second for the next word.
-  static thread_local std::vector<int> col_offset;  // kept: no allocation per frame
-  col_offset.resize(static_cast<std::size_t>(std::max(width, 0)));
-  for (int x = 0; x < width; ++x) col_offset[x] = x / grid_size * words;
-  struct Bits {
-    int word;
-    std::uint64_t lo, hi;
-  };
-  Bits bits[256];
-  for (int d = 0; d < 256; ++d) {
-    bits[d] = {std::max(0, d - 1) >> 6, 0, 0};
-    for (int b = std::max(0, d - 1); b <= std::min(disp_num - 1, d + 1); ++b)
-      ((b >> 6) == bits[d].word ? bits[d].lo : bits[d].hi) |= std::uint64_t{1} << (b & 63);
-  }
-  std::uint64_t* data = g.beats().data();
+  detail::GridWriter writer(g, width, grid_size, disp_num);
   const SupportPoint* q = pts.data();
   const std::size_t n = pts.size();
   for (std::size_t i = 0; i < n;) {
     // One image row (any order is accepted: a row here is a run of one y).
     const int y = q[i].y;
     if (y < 0 || y >= height) bad_grid_point(q[i], width, height);
-    std::uint64_t* row = data + static_cast<std::size_t>(y / grid_size) * g.cols() * words;
-    const std::uint64_t* last = nullptr;
-    int last_d = -1;
+    writer.row(y);
     for (; i < n && q[i].y == y; ++i) {
       const SupportPoint& p = q[i];
       if (static_cast<unsigned>(p.x) >= static_cast<unsigned>(width) || static_cast<unsigned>(p.d) > 255u)
         bad_grid_point(p, width, height);
-      std::uint64_t* cell = row + col_offset[p.x];
-      if (cell == last && p.d == last_d) continue;  // runs of one disparity in a cell
-      last = cell;
-      last_d = p.d;
-      const Bits& b = bits[p.d];
-      cell[b.word] |= b.lo;
-      if (b.hi) cell[b.word + 1] |= b.hi;
+      writer.add(p);
     }
   }
   return diffusion ? diffuse(g) : g;
+}
+
+void build_grid_and_subsample(const std::vector<SupportPoint>& pts, int width, int height, int grid_size,
+                              int disp_num, int num_disp, const HostParams& h, GridMasks& grid,
+                              std::vector<SupportPoint>& used) {
+  if (h.support_max_points <= 0) {  // every K-th record: nothing to share
+    grid = build_grid(pts, width, height, grid_size, disp_num, num_disp, h.grid_diffusion);
+    used = subsample(pts, h, width, height);
+    return;
+  }
+  const int cell = support_cell_size(h.support_max_points, width, height);
+  grid = GridMasks(width, height, grid_size, num_disp);
+  detail::GridWriter writer(grid, width, grid_size, disp_num);
+  const SupportPoint* q = pts.data();
+  const int n = static_cast<int>(pts.size());
+  detail::CellSelector cells(q, pts.size(), cell, width, height, used);
+  // Both stages' checks at once; a point either refuses sends the frame
+  // through the two stages one after the other, which throw their own
+  // messages in their own order.
+  bool ok = true;
+  int prev_y = -1;
+  for (int i = 0; i < n && ok;) {
+    const int y = q[i].y;
+    if (y <= prev_y || y >= height) {
+      ok = false;
+      break;
+    }
+    prev_y = y;
+    writer.row(y);
+    cells.row(y, i);
+    int prev_x = -1;
+    for (; i < n && q[i].y == y; ++i) {
+      const SupportPoint& p = q[i];
+      if (p.x <= prev_x || p.x >= width || static_cast<unsigned>(p.d) > 255u) {
+        ok = false;
+        break;
+      }
+      prev_x = p.x;
+      writer.add(p);
+      cells.point(i);
+    }
+  }
+  if (!ok) {
+    grid = build_grid(pts, width, height, grid_size, disp_num, num_disp, h.grid_diffusion);
+    used = subsample(pts, h, width, height);
+    return;
+  }
+  cells.finish(n);
+  // Usually done; a frame with many split blocks takes the next sizes, as
+  // subsample() does.
+  for (int c = cell + 1; used.size() > static_cast<std::size_t>(h.support_max_points); ++c)
+    used = subsample_cells(pts, c, width, height);
+  if (h.grid_diffusion) grid = diffuse(grid);
 }
 
 GridMasks diffuse(const GridMasks& g) {

@@ -77,20 +77,29 @@ PipelineResult run_pipeline(const PipelineInputs& in, const PipelineParams& p) {
 
 void run_host_stages(PipelineResult& r, const PipelineInputs& in, const PipelineParams& p) {
   StageClock clock(r.stages);
-  r.grid = build_grid(r.kept, r.width, r.height, p.dense.grid_size, p.dense.disp_num, p.synth.num_disp,
-                      p.host.grid_diffusion);
-  clock.lap("H1 grid vectors");
-
   r.used.clear();
   r.triangles.clear();
   r.prior_stats = {};
+  const bool triangulated = !in.prior_override && !p.grid_only && in.triangulate;
+  // The bounded H2 rule shares H1's pass over the F4 points (one stage).
+  const bool one_pass = triangulated && p.host.support_max_points > 0;
+  if (one_pass) {
+    build_grid_and_subsample(r.kept, r.width, r.height, p.dense.grid_size, p.dense.disp_num, p.synth.num_disp,
+                             p.host, r.grid, r.used);
+    clock.lap("H1+H2 grid vectors + subsample");
+  } else {
+    r.grid = build_grid(r.kept, r.width, r.height, p.dense.grid_size, p.dense.disp_num, p.synth.num_disp,
+                        p.host.grid_diffusion);
+    clock.lap("H1 grid vectors");
+  }
+
   if (in.prior_override) {
     set_prior(r.frame, *in.prior_override);
     clock.lap("H4 prior (from file)");
-  } else if (!p.grid_only && in.triangulate) {
-    r.used = subsample(r.kept, p.host, r.width, r.height);
+  } else if (triangulated) {
+    if (!one_pass) r.used = subsample(r.kept, p.host, r.width, r.height);
     if (p.host.corners) add_corners(r.used, r.width, r.height);
-    clock.lap("H2 subsample");
+    if (!one_pass || p.host.corners) clock.lap(one_pass ? "H2 corners" : "H2 subsample");
     r.triangles = in.triangulate(r.used);
     clock.lap("H3 delaunay");
     r.prior_stats = rasterize_prior(r.frame, r.used, r.triangles, p.dense.disp_num, p.host, resolve_threads(p.threads));

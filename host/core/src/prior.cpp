@@ -9,6 +9,7 @@
 #include <string>
 
 #include "elas/parallel.hpp"
+#include "host_pass.hpp"
 
 namespace elas {
 
@@ -18,18 +19,6 @@ std::vector<SupportPoint> subsample(const std::vector<SupportPoint>& pts, int k)
   for (std::size_t i = 0; i < pts.size(); i += static_cast<std::size_t>(k)) out.push_back(pts[i]);
   return out;
 }
-
-namespace {
-// floor(v / cell) for every v in 0..n-1: a table read instead of a division
-// per point.
-void quotient_table(std::vector<int>& t, int n, int cell) {
-  t.resize(static_cast<std::size_t>(std::max(n, 0)));
-  for (int v = 0, q = 0, r = 0; v < n; ++v) {
-    t[v] = q;
-    if (++r == cell) r = 0, ++q;
-  }
-}
-}  // namespace
 
 namespace {
 [[noreturn]] void bad_point(const SupportPoint& p, int width, int height) {
@@ -43,69 +32,25 @@ std::vector<SupportPoint> subsample_cells(const std::vector<SupportPoint>& pts, 
   if (cell < 1) throw std::invalid_argument("subsample_cells: cell = " + std::to_string(cell) + " must be >= 1");
   std::vector<SupportPoint> out;
   if (pts.empty()) return out;
-  // Kept per thread: no allocation per frame.
-  static thread_local std::vector<int> col_cell, row_cell;
-  static thread_local std::vector<std::uint64_t> chosen;  // bitmap over a band's points
-  struct Block {
-    int first, lo, hi, lo_d, hi_d;  // indices into pts, and the extreme disparities
-  };
-  static thread_local std::vector<Block> block;
-  quotient_table(col_cell, width, cell);
-  quotient_table(row_cell, height, cell);
-  const int cols = ceil_div(width, cell);
-  block.resize(static_cast<std::size_t>(cols));
-  out.reserve(std::min(pts.size(), 2 * static_cast<std::size_t>(cols) * ceil_div(height, cell)));
   const int n = static_cast<int>(pts.size());
   const SupportPoint* q = pts.data();
-  // Emits the chosen points of the band [begin, end): marked in a bitmap
-  // and read back in index order, so the output stays in raster order
-  // without a sort.
-  const auto flush = [&](int begin, int end) {
-    chosen.assign(static_cast<std::size_t>(end - begin + 63) / 64, 0);
-    const auto mark = [&](int i) { chosen[(i - begin) >> 6] |= std::uint64_t{1} << ((i - begin) & 63); };
-    for (Block& b : block) {
-      if (b.first < 0) continue;
-      if (b.hi_d - b.lo_d <= kSupportCellRange) {
-        mark(b.first);
-      } else {
-        mark(b.lo);
-        mark(b.hi);
-      }
-      b.first = -1;
-    }
-    for (std::size_t w = 0; w < chosen.size(); ++w)
-      for (std::uint64_t m = chosen[w]; m; m &= m - 1) out.push_back(q[begin + 64 * static_cast<int>(w) + __builtin_ctzll(m)]);
-  };
-  for (Block& b : block) b.first = -1;
-  int band_begin = 0, band = -1, prev_y = -1;
+  detail::CellSelector cells(q, pts.size(), cell, width, height, out);
+  int prev_y = -1;
   for (int i = 0; i < n;) {
     // One image row: [i, row_end).
     const int y = q[i].y;
     if (y <= prev_y || y >= height) bad_point(q[i], width, height);
     prev_y = y;
-    if (row_cell[y] != band) {
-      if (band >= 0) flush(band_begin, i);
-      band = row_cell[y];
-      band_begin = i;
-    }
+    cells.row(y, i);
     int prev_x = -1;
     for (; i < n && q[i].y == y; ++i) {
       const SupportPoint& p = q[i];
       if (p.x <= prev_x || p.x >= width) bad_point(p, width, height);
       prev_x = p.x;
-      Block& b = block[col_cell[p.x]];
-      if (b.first < 0) {
-        b = {i, i, i, p.d, p.d};
-      } else if (p.d < b.lo_d) {
-        b.lo = i;
-        b.lo_d = p.d;
-      } else if (p.d > b.hi_d) {
-        b.hi = i;
-        b.hi_d = p.d;
-      }
+      cells.point(i);
     }
   }
-  flush(band_begin, n);
+  cells.finish(n);
   return out;
 }
 

@@ -22,6 +22,23 @@ constexpr std::uint32_t kStatusErrors = r::STATUS_W1C_MASK & ~r::STATUS_DONE;
 constexpr int kBusyPolls = 10000;
 constexpr int kMm2sPolls = 1000;
 constexpr std::size_t kBufferAlign = 4096;
+constexpr std::size_t kMaxSpare = 2;
+
+// Writes one byte per page, so that a frame's first access to the buffer
+// does not take the page faults (a u-dma-buf mapping has its pages
+// already; the simulated SoC's memory is allocated lazily).
+void touch_pages(const DmaBuffer& b) {
+  volatile std::uint8_t* p = b.cpu;
+  for (std::size_t off = 0; off < b.size; off += kBufferAlign) p[off] = 0;
+}
+
+// A vector with room for n elements whose pages have been written.
+template <typename T>
+std::vector<T> touched_vector(std::size_t n) {
+  std::vector<T> v(n);
+  v.clear();
+  return v;
+}
 
 std::string hex(std::uint32_t v) {
   char s[16];
@@ -183,15 +200,22 @@ ElasDriver::Buffers& ElasDriver::ensure_buffers(int set, int width, int height) 
                             static_cast<std::size_t>(ceil_div(height, p.dense.grid_size));
   const std::string& pool = dev_.buffer_pool;
   const std::string sfx = set == 0 ? "" : "." + std::to_string(set);
-  buf.frame = platform_.buffer(pool + "/frame" + sfx, round_up(4 * px, kBufferAlign));
-  buf.records = platform_.buffer(pool + "/records" + sfx,
-                                 round_up(4 * max_record_words(width, height, p.support.window), kBufferAlign));
+  // A buffer the platform hands out anew (not the one this set had) is
+  // touched once here rather than by the frame.
+  auto get = [&](DmaBuffer& b, const std::string& name, std::size_t bytes) {
+    DmaBuffer nb = platform_.buffer(name, bytes);
+    if (nb.cpu != b.cpu || nb.size != b.size) touch_pages(nb);
+    b = nb;
+  };
+  get(buf.frame, pool + "/frame" + sfx, round_up(4 * px, kBufferAlign));
+  get(buf.records, pool + "/records" + sfx,
+      round_up(4 * max_record_words(width, height, p.support.window), kBufferAlign));
   // The grid buffer is sized for the smallest G (4) so that a change of
   // GRID_SIZE never needs a new buffer.
   const std::size_t max_cells = static_cast<std::size_t>(ceil_div(width, 4)) * ceil_div(height, 4);
-  buf.grid = platform_.buffer(pool + "/grid" + sfx,
-                              round_up(8 * std::max(cells, max_cells) * grid_words(p.synth.num_disp), kBufferAlign));
-  buf.disp = platform_.buffer(pool + "/disp" + sfx, round_up(2 * px, kBufferAlign));
+  get(buf.grid, pool + "/grid" + sfx,
+      round_up(8 * std::max(cells, max_cells) * grid_words(p.synth.num_disp), kBufferAlign));
+  get(buf.disp, pool + "/disp" + sfx, round_up(2 * px, kBufferAlign));
   buf.width = width;
   buf.height = height;
   return buf;
@@ -200,6 +224,22 @@ ElasDriver::Buffers& ElasDriver::ensure_buffers(int set, int width, int height) 
 void ElasDriver::reserve(int width, int height, int sets) {
   if (!params_) throw HardwareError("driver: reserve before configure");
   for (int s = 0; s < sets; ++s) ensure_buffers(s, width, height);
+  const std::size_t words = max_record_words(width, height, params_->support.window);
+  const std::size_t px = static_cast<std::size_t>(width) * height;
+  for (std::size_t s = 0; s < static_cast<std::size_t>(sets); ++s) {
+    if (s >= kMaxSpare) break;
+    if (s >= spare_.size()) spare_.emplace_back();
+    Storage& st = spare_[s];
+    if (st.frame_words.capacity() < px) st.frame_words = touched_vector<std::uint32_t>(px);
+    if (st.records.capacity() < words) st.records = touched_vector<std::uint32_t>(words);
+    if (st.kept.capacity() < words) st.kept = touched_vector<SupportPoint>(words);
+  }
+}
+
+void ElasDriver::recycle(DriverResult&& done) {
+  if (spare_.size() >= kMaxSpare) return;
+  PipelineResult& r = done.pipeline;
+  spare_.push_back({std::move(r.frame.words), std::move(r.records), std::move(r.kept)});
 }
 
 const PipelineParams& ElasDriver::params() const {
@@ -284,8 +324,15 @@ FrameJob ElasDriver::start_support(const ImageU8& left, const ImageU8& right, in
   check_frame(res.width, res.height);
 
   const auto t0 = std::chrono::steady_clock::now();
-  Buffers& buf = ensure_buffers(set, res.width, res.height);
-  res.frame = make_frame_buffer(left, right);
+  Buffers& buf = ensure_buffers(set, res.width, res.height);  // allocates only for a size reserve() did not see
+  if (!spare_.empty()) {
+    Storage& st = spare_.back();
+    res.frame.words = std::move(st.frame_words);
+    res.records = std::move(st.records);
+    res.kept = std::move(st.kept);
+    spare_.pop_back();
+  }
+  make_frame_buffer(left, right, res.frame);
   const std::size_t frame_bytes = 4 * res.frame.words.size();
   std::memcpy(buf.frame.cpu, res.frame.words.data(), frame_bytes);
   platform_.sync_for_device(buf.frame, 0, frame_bytes);
@@ -352,7 +399,7 @@ void ElasDriver::finish_support(FrameJob& job) {
 void ElasDriver::host_stages(FrameJob& job, const PipelineInputs& in, const PipelineParams& p) {
   PipelineResult& res = job.res;
   const auto t0 = std::chrono::steady_clock::now();
-  res.kept = unpack_records(res.records, res.width, res.height);
+  unpack_records(res.records, res.width, res.height, res.kept);
   res.stages.push_back({"F4 records (unpack)",
                         std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count()});
   run_host_stages(res, in, p);

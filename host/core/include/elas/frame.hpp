@@ -35,6 +35,9 @@ struct FrameBuffer {
 
 // Throws std::invalid_argument if the images differ in size.
 FrameBuffer make_frame_buffer(const ImageU8& left, const ImageU8& right);
+// The same into `fb`, reusing its storage (no allocation when its words
+// already hold a frame of this size: the driver's frames).
+void make_frame_buffer(const ImageU8& left, const ImageU8& right, FrameBuffer& fb);
 void set_prior(FrameBuffer& fb, const SparseMap& prior);
 SparseMap prior_of(const FrameBuffer& fb);
 ImageU8 left_of(const FrameBuffer& fb);

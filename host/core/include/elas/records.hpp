@@ -37,6 +37,8 @@ std::vector<std::uint32_t> pack_records(const std::vector<SupportPoint>& pts);
 // Throws std::runtime_error if the trailer is missing or a record lies
 // outside width x height.
 std::vector<SupportPoint> unpack_records(const std::vector<std::uint32_t>& words, int width, int height);
+// The same into `pts`, reusing its storage.
+void unpack_records(const std::vector<std::uint32_t>& words, int width, int height, std::vector<SupportPoint>& pts);
 // Worst-case stream length: (W - 2 rs)(H - 2 rs) + 1 words.
 std::size_t max_record_words(int width, int height, int support_window);
 

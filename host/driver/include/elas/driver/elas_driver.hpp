@@ -113,6 +113,13 @@ class ElasDriver {
   // clean. `in.left`, `in.right` and `in.triangulate` as for run_pipeline.
   DriverResult run_frame(const PipelineInputs& in);
 
+  // Hands a finished frame's storage back (its frame buffer, record and
+  // F4 point vectors): a later start_support fills them again instead of
+  // allocating, so a stream of frames touches no fresh memory (on this
+  // machine's VM a first touch costs ~10-40 us per 4 KiB page, tens of ms
+  // per KITTI-size frame). Keeps at most two.
+  void recycle(DriverResult&& done);
+
   // Resets every DMA (DMACR.Reset), then soft-resets both cores
   // (CTRL.SOFT_RESET).
   void recover();
@@ -121,6 +128,9 @@ class ElasDriver {
   // Asks the platform for `sets` buffer sets of a width x height frame
   // (set 0: elas_buf{k}/frame, /records, /grid, /disp; set 1: frame.1,
   // ...), so that a pool too small is reported before any pass starts.
+  // Every page of a new buffer is touched once here, and `sets` frames'
+  // CPU-side storage is allocated and touched (recycle), so that the
+  // first frames pay no first-touch cost either.
   void reserve(int width, int height, int sets);
   // Checks the frame, builds its frame buffer and starts the support pass
   // in buffer set `set`.
@@ -152,6 +162,11 @@ class ElasDriver {
     int width = 0, height = 0;
     DmaBuffer frame, records, grid, disp;
   };
+  // A frame's CPU-side vectors kept for reuse (recycle).
+  struct Storage {
+    std::vector<std::uint32_t> frame_words, records;
+    std::vector<SupportPoint> kept;
+  };
   CoreInfo read_info(const std::string& device, std::uint32_t expected_id);
   void check_frame(int width, int height) const;
   Buffers& ensure_buffers(int set, int width, int height);
@@ -174,6 +189,7 @@ class ElasDriver {
   bool opened_ = false;
   std::optional<PipelineParams> params_;
   Buffers buf_[2];
+  std::vector<Storage> spare_;  // at most kMaxSpare
 };
 
 }  // namespace elas::driver

@@ -1,0 +1,162 @@
+// The per-point work of H1 (grid masks) and of H2's bounded rule (one or
+// two points per block), each as a small state machine fed one image row
+// of F4 points at a time. build_grid and subsample_cells run one of them;
+// build_grid_and_subsample runs both in one pass, so that each F4 point is
+// read from memory once. Internal to host/core.
+#pragma once
+
+#include <algorithm>
+#include <cstdint>
+#include <vector>
+
+#include "elas/grid.hpp"
+#include "elas/params.hpp"
+#include "elas/prior.hpp"
+
+namespace elas::detail {
+
+// floor(v / cell) for every v in 0..n-1: a table read instead of a division
+// per point.
+inline void quotient_table(std::vector<int>& t, int n, int cell) {
+  t.resize(static_cast<std::size_t>(std::max(n, 0)));
+  for (int v = 0, q = 0, r = 0; v < n; ++v) {
+    t[v] = q;
+    if (++r == cell) r = 0, ++q;
+  }
+}
+
+// H1: bits d-1, d, d+1 (clamped) of each point's cell. The caller checks
+// 0 <= y < height, 0 <= x < width and 0 <= d <= 255.
+class GridWriter {
+ public:
+  GridWriter(GridMasks& g, int width, int grid_size, int disp_num)
+      : data_(g.beats().data()), row_words_(static_cast<std::size_t>(g.cols()) * g.words_per_cell()),
+        grid_size_(grid_size) {
+    // Per column, the offset of its cell within a row of cells (no division
+    // per point); per disparity, the word and the bits d-1, d, d+1 (clamped)
+    // as at most two masks, the second for the next word.
+    static thread_local std::vector<int> col_offset;  // kept: no allocation per frame
+    col_offset.resize(static_cast<std::size_t>(std::max(width, 0)));
+    const int words = g.words_per_cell();
+    for (int x = 0; x < width; ++x) col_offset[x] = x / grid_size * words;
+    col_offset_ = col_offset.data();
+    for (int d = 0; d < 256; ++d) {
+      bits_[d] = {std::max(0, d - 1) >> 6, 0, 0};
+      for (int b = std::max(0, d - 1); b <= std::min(disp_num - 1, d + 1); ++b)
+        ((b >> 6) == bits_[d].word ? bits_[d].lo : bits_[d].hi) |= std::uint64_t{1} << (b & 63);
+    }
+  }
+  void row(int y) {
+    row_ = data_ + static_cast<std::size_t>(y / grid_size_) * row_words_;
+    last_ = nullptr;
+    last_d_ = -1;
+  }
+  void add(const SupportPoint& p) {
+    std::uint64_t* cell = row_ + col_offset_[p.x];
+    if (cell == last_ && p.d == last_d_) return;  // runs of one disparity in a cell
+    last_ = cell;
+    last_d_ = p.d;
+    const Bits& b = bits_[p.d];
+    cell[b.word] |= b.lo;
+    if (b.hi) cell[b.word + 1] |= b.hi;
+  }
+
+ private:
+  struct Bits {
+    int word;
+    std::uint64_t lo, hi;
+  };
+  std::uint64_t* data_;
+  std::size_t row_words_;
+  int grid_size_;
+  const int* col_offset_ = nullptr;
+  Bits bits_[256];
+  std::uint64_t* row_ = nullptr;
+  const std::uint64_t* last_ = nullptr;
+  int last_d_ = -1;
+};
+
+// H2's bounded rule (subsample_cells). The caller checks the points (raster
+// order, inside the frame), calls row() at each new image row with the
+// index of its first point, point() for every point and finish() after the
+// last.
+class CellSelector {
+ public:
+  CellSelector(const SupportPoint* pts, std::size_t n, int cell, int width, int height, std::vector<SupportPoint>& out)
+      : q_(pts), out_(out) {
+    // Kept per thread: no allocation per frame.
+    static thread_local std::vector<int> col_cell, row_cell;
+    static thread_local std::vector<std::uint64_t> chosen;  // bitmap over a band's points
+    static thread_local std::vector<Block> block;
+    quotient_table(col_cell, width, cell);
+    quotient_table(row_cell, height, cell);
+    const int cols = ceil_div(width, cell);
+    block.resize(static_cast<std::size_t>(cols));
+    for (Block& b : block) b.first = -1;
+    col_cell_ = col_cell.data();
+    row_cell_ = row_cell.data();
+    chosen_ = &chosen;
+    block_ = &block;
+    out_.clear();
+    out_.reserve(std::min(n, 2 * static_cast<std::size_t>(cols) * ceil_div(height, cell)));
+  }
+  void row(int y, int i) {
+    if (row_cell_[y] == band_) return;
+    if (band_ >= 0) flush(i);
+    band_ = row_cell_[y];
+    band_begin_ = i;
+  }
+  void point(int i) {
+    const SupportPoint& p = q_[i];
+    Block& b = (*block_)[static_cast<std::size_t>(col_cell_[p.x])];
+    if (b.first < 0) {
+      b = {i, i, i, p.d, p.d};
+    } else if (p.d < b.lo_d) {
+      b.lo = i;
+      b.lo_d = p.d;
+    } else if (p.d > b.hi_d) {
+      b.hi = i;
+      b.hi_d = p.d;
+    }
+  }
+  void finish(int n) {
+    if (band_ >= 0) flush(n);
+  }
+
+ private:
+  struct Block {
+    int first, lo, hi, lo_d, hi_d;  // indices into pts, and the extreme disparities
+  };
+  // Emits the chosen points of the band [band_begin_, end): marked in a
+  // bitmap and read back in index order, so the output stays in raster
+  // order without a sort.
+  void flush(int end) {
+    const int begin = band_begin_;
+    std::vector<std::uint64_t>& chosen = *chosen_;
+    chosen.assign(static_cast<std::size_t>(end - begin + 63) / 64, 0);
+    const auto mark = [&](int i) { chosen[(i - begin) >> 6] |= std::uint64_t{1} << ((i - begin) & 63); };
+    for (Block& b : *block_) {
+      if (b.first < 0) continue;
+      if (b.hi_d - b.lo_d <= kSupportCellRange) {
+        mark(b.first);
+      } else {
+        mark(b.lo);
+        mark(b.hi);
+      }
+      b.first = -1;
+    }
+    for (std::size_t w = 0; w < chosen.size(); ++w)
+      for (std::uint64_t m = chosen[w]; m; m &= m - 1)
+        out_.push_back(q_[begin + 64 * static_cast<int>(w) + __builtin_ctzll(m)]);
+  }
+
+  const SupportPoint* q_;
+  std::vector<SupportPoint>& out_;
+  const int* col_cell_ = nullptr;
+  const int* row_cell_ = nullptr;
+  std::vector<std::uint64_t>* chosen_ = nullptr;
+  std::vector<Block>* block_ = nullptr;
+  int band_ = -1, band_begin_ = 0;
+};
+
+}  // namespace elas::detail
