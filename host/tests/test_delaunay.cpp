@@ -13,6 +13,8 @@
 #include <utility>
 
 #include "elas/delaunay.hpp"
+#include "elas/frame.hpp"
+#include "elas/prior.hpp"
 
 using namespace elas;
 
@@ -396,4 +398,27 @@ TEST_CASE("the output-vector overload replaces the vector's contents", "[delauna
   delaunay_triangulate({{1, 1, 0}, {2, 2, 0}, {3, 3, 0}}, out, &st);
   CHECK(out.empty());
   CHECK(st.degenerate);
+}
+
+TEST_CASE("delaunay_reserve and prior_reserve change no result", "[delaunay][prior]") {
+  const auto pts = random_points(2000, 300, 200, 17, true);
+  const std::vector<Triangle> before = delaunay_triangulate(pts);
+  delaunay_reserve(0, 0, 0);
+  CHECK(delaunay_triangulate(pts) == before);
+  delaunay_reserve(50000, 1242, 375);  // larger than any set below: the scratch shrinks nowhere
+  CHECK(delaunay_triangulate(pts) == before);
+  CHECK(delaunay_triangulate(random_points(500, 40, 30, 18, false)).size() > 0);
+  CHECK(delaunay_triangulate(pts) == before);
+  FrameBuffer fb;
+  fb.width = 300;
+  fb.height = 200;
+  fb.words.assign(300 * 200, 0);
+  FrameBuffer reserved = fb;
+  const PriorStats st = rasterize_prior(fb, pts, before, 64, HostParams{});
+  CHECK(st.pixels > 0);
+  prior_reserve(0, 0);
+  prior_reserve(2000, 100000);
+  const PriorStats st2 = rasterize_prior(reserved, pts, before, 64, HostParams{});
+  CHECK(st2.pixels == st.pixels);
+  CHECK(reserved.words == fb.words);
 }

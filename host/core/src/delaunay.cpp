@@ -464,8 +464,39 @@ std::int64_t incircle(const SupportPoint& a, const SupportPoint& b, const Suppor
   return al * (bdx * cdy - cdx * bdy) + bl * (cdx * ady - adx * cdy) + cl * (adx * bdy - bdx * ady);
 }
 
-void delaunay_triangulate(const std::vector<SupportPoint>& pts, std::vector<Triangle>& out, DelaunayStats* stats) {
+namespace {
+Workspace& workspace() {
   static thread_local Workspace ws;
+  return ws;
+}
+
+// v.size() >= n, its pages written (a resize that grows value-initializes).
+template <typename T>
+void grow(std::vector<T>& v, std::size_t n) {
+  if (v.size() < n) v.resize(n);
+}
+}  // namespace
+
+void delaunay_reserve(std::size_t points, int width, int height) {
+  Workspace& ws = workspace();
+  const std::size_t slots = 6 * points + 8;  // as Triangulator
+  grow(ws.key, points);
+  grow(ws.p, points);
+  grow(ws.q, points);
+  for (auto* v : {&ws.orig, &ws.id, &ws.at}) grow(*v, points);
+  // Cells of about kPointsPerCell points: at most one per point, or per pixel
+  // of a small frame.
+  const std::size_t cells = std::min(points, static_cast<std::size_t>(std::max(width, 1)) * std::max(height, 1)) + 1;
+  for (auto* v : {&ws.rank, &ws.start, &ws.next}) grow(*v, cells + 1);
+  grow(ws.col_cell, static_cast<std::size_t>(std::max(width, 1)));
+  grow(ws.row_cell, static_cast<std::size_t>(std::max(height, 1)));
+  grow(ws.from_smaller, slots / 2);
+  grow(ws.h, slots);
+  grow(ws.outer, slots);
+}
+
+void delaunay_triangulate(const std::vector<SupportPoint>& pts, std::vector<Triangle>& out, DelaunayStats* stats) {
+  Workspace& ws = workspace();
   DelaunayStats st;
   st.input_points = static_cast<int>(pts.size());
   out.clear();

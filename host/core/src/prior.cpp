@@ -459,6 +459,24 @@ bool fast_eligible(const SupportPoint& p0, const SupportPoint& p1, const Support
 // points) 20.4 / 21.4 / 21.5 / 26.0 M.
 constexpr long long kBoxScanMaxPixels = 48;
 
+namespace {
+// Triangles by top row (rasterize_prior), kept per thread.
+struct PriorScratch {
+  std::vector<int> start, order;
+};
+PriorScratch& prior_scratch() {
+  static thread_local PriorScratch s;
+  return s;
+}
+}  // namespace
+
+void prior_reserve(int height, std::size_t triangles) {
+  PriorScratch& s = prior_scratch();
+  const std::size_t rows = static_cast<std::size_t>(std::max(height, 0)) + 2;
+  if (s.start.size() < rows) s.start.resize(rows);
+  if (s.order.size() < triangles) s.order.resize(triangles);
+}
+
 PriorStats rasterize_prior(FrameBuffer& fb, const std::vector<SupportPoint>& pts, const std::vector<Triangle>& tris,
                            int disp_num, const HostParams& h, int threads) {
   PriorStats st;
@@ -467,7 +485,8 @@ PriorStats rasterize_prior(FrameBuffer& fb, const std::vector<SupportPoint>& pts
   // Triangles by their top row (counting sort), so that the frame is
   // written in a sliding window of rows rather than all over: the order of
   // the triangles does not change the result (each pixel has one owner).
-  static thread_local std::vector<int> start, order;  // kept: no page faults per frame
+  std::vector<int>& start = prior_scratch().start;  // kept: no page faults per frame
+  std::vector<int>& order = prior_scratch().order;
   start.assign(static_cast<std::size_t>(std::max(fb.height, 0)) + 2, 0);
   order.resize(tris.size());
   const auto top_row = [&](const Triangle& t) {
@@ -480,7 +499,7 @@ PriorStats rasterize_prior(FrameBuffer& fb, const std::vector<SupportPoint>& pts
   // rasterizes every triangle that reaches them, clipped to them; a
   // triangle's plane is counted by the band of its (clamped) top row.
   std::vector<PriorStats> band_stats(static_cast<std::size_t>(std::max(1, threads)));
-  const std::vector<int>& sorted = order;  // a lambda naming `order` would see its own thread's
+  const std::vector<int>& sorted = order;  // the calling thread's scratch, read by every band
   const auto band = [&](int y0, int y1, PriorStats& bs) {
     std::uint32_t* rows = fb.words.data() + fb.idx(0, y0);
     const std::size_t words = static_cast<std::size_t>(y1 - y0) * static_cast<std::size_t>(fb.width);

@@ -6,7 +6,9 @@
 #include <cstring>
 #include <string>
 
+#include "elas/delaunay.hpp"
 #include "elas/frame.hpp"
+#include "elas/prior.hpp"
 #include "elas/records.hpp"
 #include "elas/regmap_generated.hpp"
 #include "elas/regs.hpp"
@@ -234,6 +236,17 @@ void ElasDriver::reserve(int width, int height, int sets) {
     if (st.records.capacity() < words) st.records = touched_vector<std::uint32_t>(words);
     if (st.kept.capacity() < words) st.kept = touched_vector<SupportPoint>(words);
   }
+  // The host stages' own scratch (kept per thread from frame to frame),
+  // grown for the most points H2 can give: this thread's first frame then
+  // runs as the later ones do.
+  const HostParams& hp = params_->host;
+  const std::size_t records = words - 1;
+  const std::size_t points =
+      (hp.support_max_points > 0 ? static_cast<std::size_t>(hp.support_max_points)
+                                 : (records + static_cast<std::size_t>(hp.subsample) - 1) / static_cast<std::size_t>(hp.subsample)) +
+      4;  // corners
+  delaunay_reserve(points, width, height);
+  prior_reserve(height, 2 * points);
 }
 
 void ElasDriver::recycle(DriverResult&& done) {

@@ -46,5 +46,9 @@ std::vector<Triangle> delaunay_triangulate(const std::vector<SupportPoint>& pts,
 // per frame once it has grown).
 void delaunay_triangulate(const std::vector<SupportPoint>& pts, std::vector<Triangle>& out,
                           DelaunayStats* stats = nullptr);
+// Grows the calling thread's scratch memory for sets of up to `points`
+// points, spanning up to width x height, and writes its pages, so that a
+// first frame of that size takes no page faults in it (ElasDriver::reserve).
+void delaunay_reserve(std::size_t points, int width, int height);
 
 }  // namespace elas

@@ -67,5 +67,9 @@ struct PriorStats {
 // result does not depend on it).
 PriorStats rasterize_prior(FrameBuffer& fb, const std::vector<SupportPoint>& pts,
                            const std::vector<Triangle>& tris, int disp_num, const HostParams& h, int threads = 1);
+// Grows the calling thread's scratch memory of rasterize_prior for frames
+// of up to `height` rows and `triangles` triangles and writes its pages
+// (ElasDriver::reserve: no page faults in a first frame).
+void prior_reserve(int height, std::size_t triangles);
 
 }  // namespace elas

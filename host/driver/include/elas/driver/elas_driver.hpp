@@ -128,9 +128,10 @@ class ElasDriver {
   // Asks the platform for `sets` buffer sets of a width x height frame
   // (set 0: elas_buf{k}/frame, /records, /grid, /disp; set 1: frame.1,
   // ...), so that a pool too small is reported before any pass starts.
-  // Every page of a new buffer is touched once here, and `sets` frames'
-  // CPU-side storage is allocated and touched (recycle), so that the
-  // first frames pay no first-touch cost either.
+  // Every page of a new buffer is touched once here, `sets` frames'
+  // CPU-side storage is allocated and touched (recycle), and the calling
+  // thread's H3/H4 scratch grown for the most points H2 can give, so that
+  // the first frames pay no first-touch cost either.
   void reserve(int width, int height, int sets);
   // Checks the frame, builds its frame buffer and starts the support pass
   // in buffer set `set`.
