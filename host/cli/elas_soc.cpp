@@ -204,6 +204,7 @@ BackendRun run_sim(const elas::PipelineInputs& in, elas::PipelineParams p, const
   // tool does at start-up: the frame's stage times are then the per-frame
   // work of a stream, not first-touch page faults.
   drv.reserve(in.left->width, in.left->height, 1);
+  drv.prepare_host(in.left->width, in.left->height, 1);
   const auto t0 = std::chrono::steady_clock::now();
   const std::clock_t c0 = std::clock();
   elas::driver::DriverResult dr = drv.run_frame(in);

@@ -211,20 +211,21 @@ TEST_CASE("sim SoC: buffers are allocated once per frame size and reused", "[soc
   CHECK(soc.plat.allocations() == m);
 }
 
-TEST_CASE("sim SoC: reserve() takes the buffers and a frame's storage ahead; recycled storage is reused", "[soc]") {
+TEST_CASE("sim SoC: reserve() takes the buffers, prepare_host() a frame's storage ahead; recycled storage is reused", "[soc]") {
   const elas::SynthScene a = elas::make_synth_scene(64, 40, 1);
   Soc soc;
   const PipelineParams p = soc.params();
   soc.drv.configure(p);
   soc.drv.reserve(64, 40, 1);
+  soc.drv.prepare_host(64, 40, 1);
   const int n = soc.plat.allocations();
   CHECK(n == 4);
   auto first = soc.run(a.left, a.right, p);
   CHECK(soc.plat.allocations() == n);  // the frame allocated no buffer
   const elas::PipelineResult ref = run_ref(a.left, a.right, p);
   require_same(first.pipeline, ref);
-  // The reserved storage held a whole frame: the first frame's vectors are
-  // the ones reserve() sized (no reallocation on the way).
+  // The prepared storage held a whole frame: the first frame's vectors are
+  // the ones prepare_host() sized (no reallocation on the way).
   CHECK(first.pipeline.frame.words.capacity() == 64u * 40u);
   const std::uint32_t* frame_words = first.pipeline.frame.words.data();
   const elas::SupportPoint* kept = first.pipeline.kept.data();

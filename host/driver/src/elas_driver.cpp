@@ -226,9 +226,13 @@ ElasDriver::Buffers& ElasDriver::ensure_buffers(int set, int width, int height) 
 void ElasDriver::reserve(int width, int height, int sets) {
   if (!params_) throw HardwareError("driver: reserve before configure");
   for (int s = 0; s < sets; ++s) ensure_buffers(s, width, height);
+}
+
+void ElasDriver::prepare_host(int width, int height, int frames) {
+  if (!params_) throw HardwareError("driver: prepare_host before configure");
   const std::size_t words = max_record_words(width, height, params_->support.window);
   const std::size_t px = static_cast<std::size_t>(width) * height;
-  for (std::size_t s = 0; s < static_cast<std::size_t>(sets); ++s) {
+  for (std::size_t s = 0; s < static_cast<std::size_t>(std::max(frames, 0)); ++s) {
     if (s >= kMaxSpare) break;
     if (s >= spare_.size()) spare_.emplace_back();
     Storage& st = spare_[s];

@@ -174,7 +174,10 @@ void FramePipeline::run(const std::function<bool(StereoFrame&)>& next,
               if (!reserved) {
                 // Every buffer of both sets now: a pool too small is
                 // reported before any pass starts.
-                for (ElasDriver* d : drivers_) d->reserve(s->frame.left.width, s->frame.left.height, 2);
+                for (ElasDriver* d : drivers_) {
+                  d->reserve(s->frame.left.width, s->frame.left.height, 2);
+                  d->prepare_host(s->frame.left.width, s->frame.left.height, 2);
+                }
                 reserved = true;
               }
               const int set = free_set(p);

@@ -128,11 +128,17 @@ class ElasDriver {
   // Asks the platform for `sets` buffer sets of a width x height frame
   // (set 0: elas_buf{k}/frame, /records, /grid, /disp; set 1: frame.1,
   // ...), so that a pool too small is reported before any pass starts.
-  // Every page of a new buffer is touched once here, `sets` frames'
-  // CPU-side storage is allocated and touched (recycle), and the calling
-  // thread's H3/H4 scratch grown for the most points H2 can give, so that
-  // the first frames pay no first-touch cost either.
+  // Every page of a new buffer is touched once here, so that a frame does
+  // not take its page faults.
   void reserve(int width, int height, int sets);
+  // The CPU side of the same: allocates and writes the vectors of
+  // min(frames, 2) frames of width x height (frame buffer words, record
+  // stream, F4 points; taken by the next start_support calls, see
+  // recycle) and grows the calling thread's H3/H4 scratch for the most
+  // points H2 can give, so that the first frames run as the later ones
+  // do. Tens of MB for a 2048x2047 frame: call it for the frame size in
+  // use, not the cores' maxima.
+  void prepare_host(int width, int height, int frames);
   // Checks the frame, builds its frame buffer and starts the support pass
   // in buffer set `set`.
   FrameJob start_support(const ImageU8& left, const ImageU8& right, int set);
