@@ -211,7 +211,7 @@ TEST_CASE("sim SoC: buffers are allocated once per frame size and reused", "[soc
   CHECK(soc.plat.allocations() == m);
 }
 
-TEST_CASE("sim SoC: reserve() takes the buffers, prepare_host() a frame's storage ahead; recycled storage is reused", "[soc]") {
+TEST_CASE("sim SoC: reserve() takes the buffers, prepare_host() a frame's storage ahead, recycled storage is reused", "[soc]") {
   const elas::SynthScene a = elas::make_synth_scene(64, 40, 1);
   Soc soc;
   const PipelineParams p = soc.params();
