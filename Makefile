@@ -40,10 +40,9 @@ test-long: deps verilate
 
 # ASan + UBSan (-fno-sanitize-recover: a finding fails its test) in its own
 # build directory: the host library, the CLI, their tests and the verilated
-# tests of SAN_VERIF (verif/ subdirectories). The default, run by CI, is the
-# rtl/common blocks: the core models compiled with ASan cost more build time
-# than CI has (README.md, Testing); SAN_VERIF="common;support;dense" adds
-# the cores.
+# tests of SAN_VERIF (verif/ subdirectories). The default is the rtl/common
+# blocks; SAN_VERIF="common;support;dense" adds the cores. Not run by CI:
+# it does not fit beside `make test` in 30 minutes (README.md, Testing).
 SAN_BUILD ?= build-sanitize
 SAN_VERIF ?= common
 sanitize: deps
