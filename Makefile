@@ -12,7 +12,7 @@ VIVADO      ?= vivado
 VIVADO_OUT  ?= $(BUILD)/vivado
 VIVADO_ARGS ?=
 
-.PHONY: all deps configure build verilate test test-long sanitize demo eval synth-estimate check-primitives lint cross clean \
+.PHONY: all deps configure build verilate test test-long sanitize sanitize-host demo eval synth-estimate check-primitives lint cross clean \
         vivado vivado-ooc hw-files test-hw resource-table
 
 all: build
@@ -41,16 +41,25 @@ test-long: deps verilate
 # ASan + UBSan (-fno-sanitize-recover: a finding fails its test) in its own
 # build directory: the host library, the CLI, their tests and the verilated
 # tests of SAN_VERIF (verif/ subdirectories). The default is the rtl/common
-# blocks; SAN_VERIF="common;support;dense" adds the cores. Not run by CI:
-# it does not fit beside `make test` in 30 minutes (README.md, Testing).
+# blocks; SAN_VERIF="common;support;dense" adds the cores.
+# `make sanitize-host` is the subset CI runs after `make test`: the host
+# core library, the driver and their tests (no OpenCV tools, no verilated
+# models; README.md, Testing, has its time).
 SAN_BUILD ?= build-sanitize
 SAN_VERIF ?= common
+SAN_ENV = ASAN_OPTIONS=detect_leaks=1:abort_on_error=1 UBSAN_OPTIONS=print_stacktrace=1
 sanitize: deps
 	cmake -S . -B $(SAN_BUILD) $(CMAKE_GEN) -DCMAKE_BUILD_TYPE=RelWithDebInfo -DELAS_SANITIZE=ON \
 	  -DELAS_VERIF_SUBDIRS="$(SAN_VERIF)"
 	cmake --build $(SAN_BUILD) -j $(JOBS)
-	cd $(SAN_BUILD) && ASAN_OPTIONS=detect_leaks=1:abort_on_error=1 UBSAN_OPTIONS=print_stacktrace=1 \
+	cd $(SAN_BUILD) && $(SAN_ENV) \
 	  ctest --output-on-failure -j $(JOBS) -LE long -E '^rtl\.'   # rtl.*: yosys/verilator runs, not our code
+
+sanitize-host: deps
+	cmake -S . -B build-sanitize-host $(CMAKE_GEN) -DCMAKE_BUILD_TYPE=RelWithDebInfo -DELAS_SANITIZE=ON \
+	  -DELAS_BUILD_TOOLS=OFF -DELAS_BUILD_VERIF=OFF
+	cmake --build build-sanitize-host -j $(JOBS)
+	cd build-sanitize-host && $(SAN_ENV) ctest --output-on-failure -j $(JOBS) -LE long
 
 # Only the tool: the verilated models are not needed for the demo.
 demo: deps configure
@@ -116,4 +125,4 @@ cross:
 	cd build-arm && ctest --output-on-failure -j $(JOBS)
 
 clean:
-	rm -rf $(BUILD) $(SAN_BUILD) build-arm out
+	rm -rf $(BUILD) $(SAN_BUILD) build-sanitize-host build-arm out

@@ -7,11 +7,12 @@
 set -euo pipefail
 root=$(cd "$(dirname "$0")/.." && pwd)
 waivers=$root/rtl/lint_waivers.vlt
+inc=-I$root/rtl/common   # the include directory (elas_assert.svh)
 pkgs=$(ls "$root"/rtl/*/*_pkg.sv)
 fail=0
 run() {  # top, verilator source arguments
   local top=$1; shift
-  if verilator --lint-only -Wall "$waivers" --top-module "$top" "$@"; then
+  if verilator --lint-only -Wall "$waivers" "$inc" --top-module "$top" "$@"; then
     echo "lint: $top ok"
   else
     echo "lint: $top FAILED"; fail=1

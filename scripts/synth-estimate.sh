@@ -48,7 +48,7 @@ for entry in "${TOPS[@]}"; do
   echo "synth-estimate: $top via $synth_top ${params:+($params) }(log: $log) ..."
   start=$(date +%s)
   yosys -q -l "$log" -p "
-    read_verilog -sv -D SYNTHESIS $(echo $srcs);
+    read_verilog -sv -D SYNTHESIS -I $root/rtl/common $(echo $srcs);
     $wrap
     ${params:+chparam $params $synth_top;}
     synth_xilinx -family xc7 -top $synth_top -flatten -noiopad -noclkbuf;

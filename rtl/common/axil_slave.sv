@@ -15,6 +15,8 @@
 // AXI timing: AWREADY/WREADY together once both AW and W are valid and no
 // B response is pending; BVALID one cycle later. ARREADY when no R response
 // is pending; RVALID one cycle later.
+`include "elas_assert.svh"
+
 module axil_slave #(
   parameter int unsigned AddrWidth = 8
 ) (
@@ -83,10 +85,11 @@ module axil_slave #(
     if (rd_o) rdata_q <= rd_data_i;
   end
 
-`ifndef SYNTHESIS
-  a_bvalid_held : assert property (@(posedge clk_i) disable iff (!rst_ni)
-    s_axi_bvalid && !s_axi_bready |=> s_axi_bvalid);
-  a_rvalid_held : assert property (@(posedge clk_i) disable iff (!rst_ni)
-    s_axi_rvalid && !s_axi_rready |=> s_axi_rvalid && $stable(s_axi_rdata));
-`endif
+  // AXI4-Lite: B and R held and stable until taken (the responses are
+  // this block's); AW, W, AR held until taken (the master's).
+  `ELAS_ASSERT_AXIS(a_b, s_axi_bvalid, s_axi_bready, s_axi_bresp)
+  `ELAS_ASSERT_AXIS(a_r, s_axi_rvalid, s_axi_rready, {s_axi_rresp, s_axi_rdata})
+  `ELAS_ASSERT_AXIS(a_aw, s_axi_awvalid, s_axi_awready, s_axi_awaddr)
+  `ELAS_ASSERT_AXIS(a_w, s_axi_wvalid, s_axi_wready, {s_axi_wstrb, s_axi_wdata})
+  `ELAS_ASSERT_AXIS(a_ar, s_axi_arvalid, s_axi_arready, s_axi_araddr)
 endmodule

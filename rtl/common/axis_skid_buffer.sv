@@ -8,6 +8,8 @@
 // Latency:    1 cycle from an accepted input beat to m_valid_o; full
 //             throughput (one beat per cycle) under any ready pattern.
 // Reset:      rst_ni active-low synchronous; clears both entries.
+`include "elas_assert.svh"
+
 module axis_skid_buffer #(
   parameter int unsigned DataWidth = 32
 ) (
@@ -50,11 +52,10 @@ module axis_skid_buffer #(
     if (skid_load) skid_q <= s_data_i;
   end
 
-`ifndef SYNTHESIS
   // AXI-Stream master rules on the output: TVALID held, payload stable.
-  a_valid_held : assert property (@(posedge clk_i) disable iff (!rst_ni)
-    m_valid_o && !m_ready_i |=> m_valid_o);
-  a_data_stable : assert property (@(posedge clk_i) disable iff (!rst_ni)
-    m_valid_o && !m_ready_i |=> $stable(m_data_o));
-`endif
+  // (The tops check their stream inputs, where it is known when a source
+  // may withdraw a beat.)
+  `ELAS_ASSERT_AXIS(a_out, m_valid_o, m_ready_i, m_data_o)
+  // A beat is never taken while both entries are full.
+  `ELAS_ASSERT_NEVER(a_no_overflow, skid_valid_q && s_ready_o)
 endmodule

@@ -28,6 +28,8 @@
 // Reset: rst_ni active-low synchronous for everything; rst_core_no is
 //   rst_ni and one cycle after a CTRL.SOFT_RESET write: it resets every
 //   register here but the AXI front end, and the core.
+`include "elas_assert.svh"
+
 module elas_ctrl #(
   parameter int unsigned CoreId    = 0,
   parameter int unsigned MaxWidth  = 2048,
@@ -212,17 +214,17 @@ module elas_ctrl #(
     endcase
   end
 
-`ifndef SYNTHESIS
-  // A START is taken only by an idle core.
-  a_start_idle : assert property (@(posedge clk_i) disable iff (!rst_core_n) start_o |-> !busy_i);
+  // A START is taken only by an idle core, and a START written is never
+  // lost: taken at once or queued.
+  `ELAS_ASSERT(a_start_idle, start_o |-> !busy_i, clk_i, rst_core_n)
+  `ELAS_ASSERT(a_start_queued, start_wr && !start_o |=> start_pending_q, clk_i, rst_core_n)
+  `ELAS_ASSERT(a_start_pending_taken, start_pending_q && !busy_i && !wr_prev_q |-> start_o, clk_i, rst_core_n)
   // STATUS bits set by an event read 1 in the next cycle, whatever was cleared.
-  a_status_set : assert property (@(posedge clk_i) disable iff (!rst_core_n)
-    |status_set |=> (status_q & $past(status_set)) == $past(status_set));
+  `ELAS_ASSERT(a_status_set, |status_set |=> (status_q & $past(status_set)) == $past(status_set), clk_i,
+               rst_core_n)
   // Without a STATUS write no bit clears; a W1C write clears the bits
   // written with 1 unless an event sets them in the same cycle.
-  a_status_hold : assert property (@(posedge clk_i) disable iff (!rst_core_n)
-    !wr_status |=> (status_q & $past(status_q)) == $past(status_q));
-  a_status_w1c : assert property (@(posedge clk_i) disable iff (!rst_core_n)
-    wr_status |=> (status_q & $past(wr_data[6:1]) & ~$past(status_set)) == 6'd0);
-`endif
+  `ELAS_ASSERT(a_status_hold, !wr_status |=> (status_q & $past(status_q)) == $past(status_q), clk_i, rst_core_n)
+  `ELAS_ASSERT(a_status_w1c, wr_status |=> (status_q & $past(wr_data[6:1]) & ~$past(status_set)) == 6'd0,
+               clk_i, rst_core_n)
 endmodule

@@ -12,6 +12,8 @@
 // Registers hold 16 bits (WIDTH, HEIGHT, DISP_NUM), 1 bit (LR_EN,
 // SUBPIXEL_EN) or 8 bits (the others);
 // higher bits of a write are ignored and read back as 0. docs/registers.md.
+`include "elas_assert.svh"
+
 module elas_dense #(
   parameter int unsigned MaxWidth       = 2048,
   parameter int unsigned MaxHeight      = 2047,
@@ -179,4 +181,16 @@ module elas_dense #(
     .cnt_clear_o(cnt_clear), .cycle_inc_o(cycle_inc), .in_stall_inc_o(in_stall_inc),
     .out_stall_inc_o(out_stall_inc), .points_o(points)
   );
+
+  // AXI4-Stream rules at the ports: the output is the core's promise, the
+  // inputs the DMAs'. A core reset (rst_ni or CTRL.SOFT_RESET) ends every
+  // transfer, so all checks pause while it lasts; the inputs' also while
+  // the core is idle, because the driver's recovery resets DMAs that may
+  // still present a beat (docs/driver.md) and an idle core uses none.
+  `ELAS_ASSERT_AXIS(a_pix_in, s_axis_pix_tvalid, s_axis_pix_tready, {s_axis_pix_tlast, s_axis_pix_tdata}, clk_i,
+                    rst_core_n && busy)
+  `ELAS_ASSERT_AXIS(a_grid_in, s_axis_grid_tvalid, s_axis_grid_tready, {s_axis_grid_tlast, s_axis_grid_tdata},
+                    clk_i, rst_core_n && busy)
+  `ELAS_ASSERT_AXIS(a_disp_out, m_axis_disp_tvalid, m_axis_disp_tready, {m_axis_disp_tlast, m_axis_disp_tdata},
+                    clk_i, rst_core_n)
 endmodule

@@ -8,6 +8,8 @@
 // Parameters: MaxWidth (power of two), MaxHeight, NumDisp (D, 16..256),
 //             SupportWindow (odd, 5..13), InconWin (q >= 1),
 //             RedunDistMax (>= 1).
+`include "elas_assert.svh"
+
 module elas_support #(
   parameter int unsigned MaxWidth      = 2048,
   parameter int unsigned MaxHeight     = 2047,
@@ -153,4 +155,14 @@ module elas_support #(
     .busy_o(busy), .done_o(done), .err_config_o(err_config), .err_short_o(err_short), .err_long_o(err_long),
     .cnt_clear_o(cnt_clear), .cycle_inc_o(cycle_inc), .in_stall_inc_o(in_stall_inc),
     .out_stall_inc_o(out_stall_inc), .points_o(points));
+
+  // AXI4-Stream rules at the ports: the output is the core's promise, the
+  // input the DMA's. A core reset (rst_ni or CTRL.SOFT_RESET) ends every
+  // transfer, so both checks pause while it lasts; the input's also while
+  // the core is idle, because the driver's recovery resets a DMA that may
+  // still present a beat (docs/driver.md) and an idle core uses none.
+  `ELAS_ASSERT_AXIS(a_pix_in, s_axis_pix_tvalid, s_axis_pix_tready, {s_axis_pix_tlast, s_axis_pix_tdata}, clk_i,
+                    rst_core_n && busy)
+  `ELAS_ASSERT_AXIS(a_sup_out, m_axis_sup_tvalid, m_axis_sup_tready, {m_axis_sup_tlast, m_axis_sup_tdata}, clk_i,
+                    rst_core_n)
 endmodule

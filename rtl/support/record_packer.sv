@@ -14,6 +14,8 @@
 //             done_o — one-cycle pulse: the trailer was accepted;
 //             count_o — records of the current / last frame.
 // Latency:    0 (records are combinational from the enabled position).
+`include "elas_assert.svh"
+
 module record_packer #(
   parameter int unsigned CountWidth = 24
 ) (
@@ -61,8 +63,6 @@ module record_packer #(
     end
   end
 
-`ifndef SYNTHESIS
-  a_one_beat : assert property (@(posedge clk_i) disable iff (!rst_ni) !(rec && pending_q));
-  a_ready    : assert property (@(posedge clk_i) disable iff (!rst_ni) rec |-> ready_i);
-`endif
+  `ELAS_ASSERT_NEVER(a_one_beat, rec && pending_q)
+  `ELAS_ASSERT(a_ready, rec |-> ready_i)
 endmodule

@@ -29,13 +29,13 @@ CASES=(
 
 verilator_run() {  # top, [param value]
   local top=$1 list=$root/rtl/${1#elas_}/$1.f
-  verilator --lint-only -Wall "$waivers" -F "$list" --top-module "$top" ${2:+-G$2=$3} 2>&1
+  verilator --lint-only -Wall "$waivers" -I"$root/rtl/common" -F "$list" --top-module "$top" ${2:+-G$2=$3} 2>&1
 }
 yosys_run() {  # top, [param value]
   local top=$1 srcs
   srcs=$("$root/scripts/rtl-sources.sh" "$root/rtl/${1#elas_}/$1.f")
   yosys -q -p "read_verilog -lib +/xilinx/cells_sim.v;
-    read_verilog -defer -sv -D SYNTHESIS $(echo $srcs) $root/rtl/wrap/${top}_wrap.v;
+    read_verilog -defer -sv -D SYNTHESIS -I $root/rtl/common $(echo $srcs) $root/rtl/wrap/${top}_wrap.v;
     hierarchy -check -top ${top}_wrap ${2:+-chparam $2 $3}" 2>&1
 }
 expect_fail() {  # tool, top, param, value, message

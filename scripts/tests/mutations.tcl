@@ -96,6 +96,14 @@ set mutations {
     {read_verilog -sv [lindex $srcs 0]}
     {read_verilog [lindex $srcs 0]}
     {} {-flow ooc} 1 {read without -sv}
+  ooc-include-dir-lost scripts/vivado/ooc.tcl
+    {-include_dirs [include_dir] {*}$generics}
+    {{*}$generics}
+    {} {-flow ooc} 1 {includes elas_assert.svh, found in no include directory}
+  bd-include-dir-lost scripts/vivado/block_design.tcl
+    {set_property include_dirs [include_dir] [current_fileset]}
+    {}
+    {} {-flow impl} 1 {includes elas_assert.svh, found in no include directory}
   output-outside-out scripts/vivado/impl.tcl
     {-file [file join $out elas_zc706.xsa]}
     {-file elas_zc706.xsa}

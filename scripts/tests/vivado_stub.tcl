@@ -256,6 +256,18 @@ proc vstub::read_text {path} {
   close $f
   return $t
 }
+# Every `include of the files resolves in one of dirs (Vivado searches the
+# include directories given, not the including file's directory).
+proc vstub::check_includes {cmd files dirs} {
+  foreach f $files {
+    if {![file isfile $f]} continue
+    foreach {- inc} [regexp -all -inline {`include\s+"([^"]+)"} [read_text $f]] {
+      set found 0
+      foreach d $dirs { if {[file isfile [file join $d $inc]]} { set found 1 } }
+      if {!$found} { fail "$cmd: [file tail $f] includes $inc, found in no include directory ([join $dirs {, }])" }
+    }
+  }
+}
 proc vstub::module_files {name} {
   variable files
   set r {}
@@ -517,7 +529,7 @@ vstub::defcmd read_xdc {-mode= -unmanaged -ref=} 1 1 {
   }
   return ""
 }
-vstub::defcmd synth_design {!-top= -part= -mode= -generic*= -flatten_hierarchy= -directive=} 0 0 {
+vstub::defcmd synth_design {!-top= -part= -mode= -generic*= -flatten_hierarchy= -directive= -include_dirs=} 0 0 {
   variable read_files
   variable design
   variable files
@@ -529,6 +541,7 @@ vstub::defcmd synth_design {!-top= -part= -mode= -generic*= -flatten_hierarchy= 
   if {![llength $where]} { fail "synth_design: top module $top not found in the files read" }
   set mode [opt $opts -mode default]
   if {$mode ne "default" && $mode ne "out_of_context"} { fail "synth_design: -mode $mode" }
+  check_includes synth_design $read_files [opt $opts -include_dirs {}]
   set text [read_text [lindex $where 0]]
   foreach g [opt $opts -generic] {
     if {![regexp {^(\w+)=(.+)$} $g -> name value]} { fail "synth_design: -generic '$g' is not NAME=VALUE" }
@@ -643,8 +656,14 @@ proc vstub::set_one {kind obj k v} {
       dict set project props [string tolower $k] $v
     }
     fileset {
-      if {![string equal -nocase $k top]} { fail "set_property: fileset property $k is not modelled" }
-      set top $v
+      if {[string equal -nocase $k include_dirs]} {
+        foreach d $v { if {![file isdirectory $d]} { fail "set_property: include_dirs: $d is not a directory" } }
+        variable include_dirs $v
+      } elseif {[string equal -nocase $k top]} {
+        set top $v
+      } else {
+        fail "set_property: fileset property $k is not modelled"
+      }
     }
     default { dict set objprops $obj $k $v }
   }
@@ -1069,6 +1088,8 @@ vstub::defcmd launch_runs {-jobs= -to_step= -next_step -quiet} 1 1 {
   if {![dict exists $runs $r]} { fail "launch_runs: no run $r" }
   if {$top eq ""} { fail "launch_runs: no top set" }
   if {![llength [module_files $top]]} { fail "launch_runs: top $top is in no project file" }
+  variable include_dirs
+  check_includes launch_runs $files [expr {[info exists include_dirs] ? $include_dirs : {}}]
   set step [opt $opts -to_step]
   switch -- $r {
     synth_1 {

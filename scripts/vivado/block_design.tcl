@@ -35,6 +35,7 @@ proc elas_viv::make_project {p} {
   set_property target_language Verilog [current_project]
   set srcs [all_sources]
   add_files -norecurse -fileset sources_1 [concat [lindex $srcs 0] [lindex $srcs 1]]
+  set_property include_dirs [include_dir] [current_fileset]
   add_files -norecurse -fileset constrs_1 [file join $elas_hw::root constraints elas_bd.xdc]
   update_compile_order -fileset sources_1
 }

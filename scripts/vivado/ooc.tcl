@@ -36,7 +36,8 @@ proc elas_viv::ooc_core {p kind} {
   read_verilog -sv [lindex $srcs 0]
   read_verilog [lindex $srcs 1]
   read_xdc -mode out_of_context [ooc_xdc $p]
-  synth_design -top ${core}_wrap -part [dict get $p part] -mode out_of_context {*}$generics
+  synth_design -top ${core}_wrap -part [dict get $p part] -mode out_of_context \
+    -include_dirs [include_dir] {*}$generics
   report_utilization -file [file join $dir utilization.rpt]
   report_utilization -hierarchical -file [file join $dir utilization_hier.rpt]
   set slack [timing_ok "$core out of context" [file join $dir timing.rpt]]

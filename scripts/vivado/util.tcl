@@ -27,6 +27,9 @@ proc elas_viv::core_sources {kind} {
   return [list $srcs [file join $rtl wrap elas_${kind}_wrap.v]]
 }
 
+# The include directory of the RTL (rtl/common: elas_assert.svh).
+proc elas_viv::include_dir {} { return [file join $elas_hw::root rtl common] }
+
 # Every source of both cores: {sv_files v_files}.
 proc elas_viv::all_sources {} {
   set sv {}

@@ -48,10 +48,28 @@ class AxisSource : public Agent {
   std::size_t pending() const { return q_.size(); }
   std::uint64_t sent() const { return sent_; }
   std::uint64_t stall_cycles() const { return stalls_; }  // TVALID && !TREADY
+  // The queued beats are dropped (a DMA stopped mid-frame); a beat already
+  // presented stays up until it is taken, a core reset (in_reset) or
+  // abort(), as the AXI4-Stream rule that the cores assert on their inputs
+  // demands.
   void clear() {
+    if (presenting_) {
+      q_.erase(q_.begin() + 1, q_.end());
+    } else {
+      q_.clear();
+    }
+  }
+  // Withdraws a presented beat without a handshake: only while the DUT
+  // is reset or idle (its stream-input checks pause then), e.g. a DMA reset
+  // after the core's CTRL.SOFT_RESET.
+  void abort() {
     q_.clear();
     presenting_ = false;
     tvalid_ = 0;
+  }
+  // A reset ends every transfer: the beats of the interrupted frame go.
+  void in_reset(bool r) override {
+    if (r) abort();
   }
 
   void sample() override {

@@ -82,6 +82,30 @@ class DenseBench {
     for (const RegWrite& w : dense_registers(width, height, p)) write(w.offset, w.value);
   }
 
+  // Ends the frame in flight the way the driver recovers: the DMAs stop
+  // (queued beats dropped; a beat they present stays up until taken, as the
+  // core's stream-input checks demand), the core is reset (CTRL.SOFT_RESET
+  // or rst_ni), and whatever the stopped DMAs still present is withdrawn
+  // once the core is idle. A reset ends the output transfer too: a stalled
+  // beat may vanish, and the partial output frame is dropped.
+  void abort_frame(bool soft) {
+    namespace r = elas::regmap;
+    pix_.clear();
+    grid_.clear();
+    for (int i = 0; i < 2000 && !(pix_.idle() && grid_.idle()); ++i) sim_.step();
+    out_.set_in_reset(true);
+    if (soft) {
+      write(r::REG_CTRL, r::CTRL_SOFT_RESET);
+      pix_.abort();
+      grid_.abort();
+    } else {
+      sim_.reset();
+    }
+    sim_.run_until([this] { return (read(r::REG_STATUS) & r::STATUS_BUSY) == 0; }, 2000, "BUSY low after reset");
+    out_.set_in_reset(false);
+    out_.clear();
+  }
+
   // Queues the streams (pixel beats and grid beats, TLAST where given),
   // writes START and runs until the output frame's TLAST and BUSY low.
   // Returns the frame and STATUS; clears STATUS afterwards.

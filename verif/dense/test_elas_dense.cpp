@@ -371,19 +371,9 @@ TEST_CASE("elas_dense D=64: a reset (system or CTRL.SOFT_RESET) in the middle of
       for (auto g : f.grid.beats()) tb.grid().push(g, false);
       tb.write(r::REG_CTRL, r::CTRL_START);
       tb.sim().step(static_cast<std::uint64_t>(cut));
-      tb.pix().clear();  // the DMAs are reset too
-      tb.grid().clear();
-      tb.out().set_in_reset(true);  // a stalled output beat may vanish
-      if (soft) {
-        // Everything but the AXI-Lite front end, which answers throughout.
-        tb.write(r::REG_CTRL, r::CTRL_SOFT_RESET);
-        REQUIRE(tb.read(r::REG_ID) == r::ID_DENSE);
-      } else {
-        tb.sim().reset();
-      }
-      tb.sim().run_until([&] { return (tb.read(r::REG_STATUS) & r::STATUS_BUSY) == 0; }, 2000, "BUSY low after reset");
-      tb.out().set_in_reset(false);
-      tb.out().clear();  // a partial output frame
+      tb.abort_frame(soft);
+      // CTRL.SOFT_RESET resets everything but the AXI-Lite front end.
+      REQUIRE(tb.read(r::REG_ID) == r::ID_DENSE);
       CHECK(tb.read(r::REG_STATUS) == 0);
       CHECK(tb.read(r::REG_WIDTH) == 0);  // registers back to their reset values
       CHECK(tb.read(r::REG_PLANE_RADIUS) == 4);
@@ -509,15 +499,7 @@ StressCounts dense_stress(int frames, std::uint64_t seed) {
       for (auto x : fr.grid.beats()) tb.grid().push(x, false);
       tb.write(rm::REG_CTRL, rm::CTRL_START);
       tb.sim().step(static_cast<std::uint64_t>(gen.uniform(0, w * h + 200)));
-      tb.pix().clear();  // the DMAs are reset too
-      tb.grid().clear();
-      // A reset ends the output transfer too: a stalled beat may vanish.
-      tb.out().set_in_reset(true);
-      if (gen.coin(0.5)) tb.write(rm::REG_CTRL, rm::CTRL_SOFT_RESET);
-      else tb.sim().reset();
-      tb.sim().run_until([&] { return (tb.read(rm::REG_STATUS) & rm::STATUS_BUSY) == 0; }, 2000, "BUSY low after reset");
-      tb.out().set_in_reset(false);
-      tb.out().clear();  // a partial output frame
+      tb.abort_frame(gen.coin(0.5));
       REQUIRE(tb.read(rm::REG_STATUS) == 0);
       REQUIRE(tb.read(rm::REG_FRAMES) == 0);
       done = 0;

@@ -84,6 +84,27 @@ class SupportBench {
       if (!(status() & elas::regmap::STATUS_BUSY)) return;
     throw std::runtime_error("elas_support stays busy");
   }
+  // Ends the frame in flight the way the driver recovers: the DMA stops
+  // (queued beats dropped; a beat it presents stays up until taken, as the
+  // core's stream-input checks demand), the core is reset (CTRL.SOFT_RESET
+  // or rst_ni), and whatever the stopped DMA still presents is withdrawn
+  // once the core is idle. A reset ends the output transfer too: a stalled
+  // beat may vanish, and the partial output frame is dropped.
+  void abort_frame(bool soft) {
+    src_.clear();
+    for (int i = 0; i < 2000 && !src_.idle(); ++i) sim_.step();
+    snk_.set_in_reset(true);
+    if (soft) {
+      write(elas::regmap::REG_CTRL, elas::regmap::CTRL_SOFT_RESET);
+      src_.abort();
+      wait_idle();
+    } else {
+      sim_.reset();
+      wait_idle();
+    }
+    snk_.set_in_reset(false);
+    snk_.clear();
+  }
   // Configure, queue the pixel beats (TLAST where given), START, wait for
   // the output frame and BUSY low; returns the frame, STATUS and the
   // counters, clears STATUS and checks the monitors.

@@ -365,18 +365,9 @@ TEST_CASE("support D=64: a reset (system or CTRL.SOFT_RESET) in the middle of a 
       tb.start();
       tb.src().push_frame(fb.words);
       tb.sim().step(static_cast<std::uint64_t>(cut));
-      tb.src().clear();  // the DMA is reset too
-      tb.snk().set_in_reset(true);  // a stalled output beat may vanish
-      if (soft) {
-        // Everything but the AXI-Lite front end, which answers throughout.
-        tb.write(r::REG_CTRL, r::CTRL_SOFT_RESET);
-        tb.wait_idle();
-        REQUIRE(tb.read(r::REG_ID) == r::ID_SUPPORT);
-      } else {
-        tb.reset();
-      }
-      tb.snk().set_in_reset(false);
-      tb.snk().clear();  // a partial output frame
+      tb.abort_frame(soft);
+      // CTRL.SOFT_RESET resets everything but the AXI-Lite front end.
+      REQUIRE(tb.read(r::REG_ID) == r::ID_SUPPORT);
       REQUIRE(tb.read(r::REG_STATUS) == 0);
       REQUIRE(tb.read(r::REG_WIDTH) == 0);  // registers are reset too
       REQUIRE(tb.read(r::REG_MIN_CANDIDATES) == 10);
@@ -616,16 +607,7 @@ StressCounts support_stress(int frames, std::uint64_t seed) {
       tb.start();
       tb.src().push_frame(fb.words);
       tb.sim().step(static_cast<std::uint64_t>(uni(0, w * h + 200)));
-      tb.src().clear();  // the DMA is reset too
-      tb.snk().set_in_reset(true);  // a reset ends the output transfer: a stalled beat may vanish
-      if (uni(0, 1)) {
-        tb.write(r::REG_CTRL, r::CTRL_SOFT_RESET);
-        tb.wait_idle();
-      } else {
-        tb.reset();
-      }
-      tb.snk().set_in_reset(false);
-      tb.snk().clear();  // a partial output frame
+      tb.abort_frame(uni(0, 1) == 1);
       REQUIRE(tb.read(r::REG_STATUS) == 0);
       REQUIRE(tb.read(r::REG_FRAMES) == 0);
       done = 0;
