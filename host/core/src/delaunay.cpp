@@ -26,6 +26,7 @@
 #include <algorithm>
 #include <stdexcept>
 #include <string>
+#include <type_traits>
 
 namespace elas {
 
@@ -53,10 +54,16 @@ inline std::int64_t in_circle(XY a, XY b, XY c, XY d) {
          static_cast<std::int64_t>(cl) * (adx * bdy - bdx * ady);
 }
 
+// The merge step's arithmetic type: every value of a Rel and of the base
+// is below 2^29 in magnitude, so 32 bits suffice; a 64-bit target computes
+// them in its native word (no sign extensions before the 64-bit products,
+// the same exact values).
+using Word = std::conditional_t<sizeof(void*) >= 8, std::int64_t, std::int32_t>;
+
 // A point relative to a merge step's base edge from o to d: p - o, its
 // lift |p - o|^2 and c = cross(d - o, p - o) (each below 2^29 in magnitude).
 struct Rel {
-  std::int32_t x, y, z, c;
+  Word x, y, z, c;
   // A candidate for the next cross edge must lie strictly right of o -> d... as
   // seen from the base running from R to L: orient(p, d, o) > 0, i.e. c < 0.
   bool valid() const { return c < 0; }
@@ -66,11 +73,8 @@ class RelativeTo {
  public:
   RelativeTo(XY o, XY d) : o_(o), bx_(d.x - o.x), by_(d.y - o.y), bz_(bx_ * bx_ + by_ * by_) {}
   Rel operator()(XY p) const {
-    const std::int32_t x = p.x - o_.x, y = p.y - o_.y;
+    const Word x = p.x - o_.x, y = p.y - o_.y;
     return {x, y, x * x + y * y, bx_ * y - by_ * x};
-  }
-  XY absolute(const Rel& r) const {
-    return {static_cast<std::int16_t>(o_.x + r.x), static_cast<std::int16_t>(o_.y + r.y)};
   }
   // in_circle(d, o, p, q): the lifted determinant of (d, p, q) relative to
   // o, |B|^2 cross(P, Q) - |P|^2 cross(B, Q) + |Q|^2 cross(B, P) with B = d - o,
@@ -85,7 +89,7 @@ class RelativeTo {
 
  private:
   XY o_;
-  std::int32_t bx_, by_, bz_;
+  Word bx_, by_, bz_;
 };
 
 // The two orders a merge separates by, as integer keys: (x, y) across a
@@ -107,6 +111,16 @@ struct HalfEdge {
   int org, onext, oprev;
   XY at;
 };
+
+// An edge's two half-edges (32 bytes) in one cache line: the store starts
+// at a 32-byte boundary when the allocation allows it (kAlignSlack spare
+// half-edges).
+constexpr std::size_t kAlignSlack = 2;
+inline HalfEdge* align_pairs(HalfEdge* h) {
+  static_assert(sizeof(HalfEdge) == 16, "two half-edges per 32 bytes");
+  const auto misaligned = [](const HalfEdge* p) { return reinterpret_cast<std::uintptr_t>(p) % 32 != 0; };
+  return misaligned(h) && !misaligned(h + 1) ? h + 1 : h;
+}
 
 // A triangulated set of points: n = 0 (empty), 1 (placed point v, no
 // edges) or more; e[k]: the counter-clockwise hull edge (the one with the
@@ -138,8 +152,8 @@ class Triangulator {
   Triangulator(Workspace& ws, int n) : q_(ws.q.data()), id_(ws.id.data()) {
     // At most 3n - 6 edges are alive at any time, and a slot is only taken
     // fresh when no deleted one is free.
-    ws.h.resize(6 * static_cast<std::size_t>(n) + 8);
-    h_ = ws.h.data();
+    ws.h.resize(6 * static_cast<std::size_t>(n) + 8 + kAlignSlack);
+    h_ = align_pairs(ws.h.data());
   }
 
   int org(int e) const { return h_[e].org; }
@@ -219,29 +233,60 @@ class Triangulator {
     // one wins) are computed on both sides and combined without branches;
     // only the rare deletions branch. All four tests of a step share the
     // base, so they are evaluated relative to its origin (RelativeTo).
+    //
+    // A step changes one side only, so each side's candidate (lcand =
+    // onext(base ^ 1), rcand = oprev(base)), its end (l1, r1) and the end of
+    // the edge after it (l2, r2) are carried from step to step; only the
+    // taken side's are read anew: its next candidate is onext(lcand ^ 1) or
+    // oprev(rcand ^ 1), as connect links it. (The new cross edge goes into
+    // the rings between the base and the kept side's candidate, and between
+    // the taken candidate's twin and the next one, changing none of the
+    // links read; a deletion changes its own side's only, and that side is
+    // read again.)
     XY bo = h_[base].at, bd = h_[base ^ 1].at;
+    int lcand = h_[base ^ 1].onext, rcand = h_[base].oprev;
+    XY l1_at = h_[lcand ^ 1].at, l2_at = h_[h_[lcand].onext ^ 1].at;
+    XY r1_at = h_[rcand ^ 1].at, r2_at = h_[h_[rcand].oprev ^ 1].at;
+    long long steps = 0;
     for (;;) {
       const RelativeTo rel(bo, bd);
-      int lcand = h_[base ^ 1].onext, rcand = h_[base].oprev;
-      Rel l1 = rel(h_[lcand ^ 1].at), r1 = rel(h_[rcand ^ 1].at);
+      Rel l1 = rel(l1_at), r1 = rel(r1_at);
       const bool lvalid = l1.valid(), rvalid = r1.valid();
-      const bool ldel = lvalid & (rel.in_circle(l1, rel(h_[h_[lcand].onext ^ 1].at)) > 0);
-      const bool rdel = rvalid & (rel.in_circle(r1, rel(h_[h_[rcand].oprev ^ 1].at)) > 0);
-      incircle_tests_ += 3;
-      if (ldel) [[unlikely]] lcand = condemn(lcand, rel, l1, true);
-      if (rdel) [[unlikely]] rcand = condemn(rcand, rel, r1, false);
+      const bool ldel = lvalid & (rel.in_circle(l1, rel(l2_at)) > 0);
+      const bool rdel = rvalid & (rel.in_circle(r1, rel(r2_at)) > 0);
+      ++steps;
+      if (ldel) [[unlikely]] {
+        lcand = condemn(lcand, rel, true);
+        l1_at = h_[lcand ^ 1].at;
+        l2_at = h_[h_[lcand].onext ^ 1].at;
+        l1 = rel(l1_at);
+      }
+      if (rdel) [[unlikely]] {
+        rcand = condemn(rcand, rel, false);
+        r1_at = h_[rcand ^ 1].at;
+        r2_at = h_[h_[rcand].oprev ^ 1].at;
+        r1 = rel(r1_at);
+      }
       if (!(lvalid | rvalid)) break;
       // in_circle(l1, bd, bo, r1) > 0: r1 inside the circle of l1.
       const bool take_right = (!lvalid) | (rvalid & (rel.in_circle(l1, r1) > 0));
       // Right: the new base runs from r1 to bd; left: from bo to l1.
       const int a = take_right ? rcand : base ^ 1;
       const int b = take_right ? base ^ 1 : lcand ^ 1;
+      const int next = take_right ? h_[rcand ^ 1].oprev : h_[lcand ^ 1].onext;  // read before connect
       base = connect(a, b);
-      const XY l1_at = rel.absolute(l1), r1_at = rel.absolute(r1);
       bo = take_right ? r1_at : bo;
       bd = take_right ? bd : l1_at;
+      const XY p1 = h_[next ^ 1].at, p2 = h_[(take_right ? h_[next].oprev : h_[next].onext) ^ 1].at;
+      rcand = take_right ? next : rcand;
+      r1_at = take_right ? p1 : r1_at;
+      r2_at = take_right ? p2 : r2_at;
+      lcand = take_right ? lcand : next;
+      l1_at = take_right ? l1_at : p1;
+      l2_at = take_right ? l2_at : p2;
     }
     const int up = base;  // the upper common tangent, from R to L
+    incircle_tests_ += 3 * steps;
 
     // The merged piece's extremes. A hull vertex of L other than the lower
     // tangent's end keeps its counter-clockwise hull edge, and so does a
@@ -263,13 +308,14 @@ class Triangulator {
   // cand (out of a base end, left: of L, counterclockwise next onext;
   // right: of R, oprev) has the next candidate in its circle with the base:
   // deletes it and every following one that fails the same way. Returns the
-  // first that passes, with its point relative to the base in c1.
-  [[gnu::noinline]] int condemn(int cand, const RelativeTo& rel, Rel& c1, bool left) {
+  // first that passes. (Everything by value: the caller's step state stays
+  // in registers.)
+  [[gnu::noinline]] int condemn(int cand, const RelativeTo rel, bool left) {
     for (;;) {
       const int next = left ? h_[cand].onext : h_[cand].oprev;
       remove(cand);
       cand = next;
-      c1 = rel(h_[cand ^ 1].at);
+      const Rel c1 = rel(h_[cand ^ 1].at);
       ++incircle_tests_;
       if (rel.in_circle(c1, rel(h_[(left ? h_[cand].onext : h_[cand].oprev) ^ 1].at)) <= 0) return cand;
     }
@@ -479,7 +525,7 @@ void grow(std::vector<T>& v, std::size_t n) {
 
 void delaunay_reserve(std::size_t points, int width, int height) {
   Workspace& ws = workspace();
-  const std::size_t slots = 6 * points + 8;  // as Triangulator
+  const std::size_t slots = 6 * points + 8 + kAlignSlack;  // as Triangulator
   grow(ws.key, points);
   grow(ws.p, points);
   grow(ws.q, points);
