@@ -144,6 +144,7 @@ struct Workspace {
   std::vector<int> orig, id, at, rank, start, next, col_cell, row_cell, from_smaller;
   std::vector<HalfEdge> h;
   std::vector<char> outer;
+  std::vector<Triangle> tris;
 };
 
 class Triangulator {
@@ -539,6 +540,7 @@ void delaunay_reserve(std::size_t points, int width, int height) {
   grow(ws.from_smaller, slots / 2);
   grow(ws.h, slots);
   grow(ws.outer, slots);
+  grow(ws.tris, 2 * points);
 }
 
 void delaunay_triangulate(const std::vector<SupportPoint>& pts, std::vector<Triangle>& out, DelaunayStats* stats) {
@@ -666,15 +668,18 @@ void delaunay_triangulate(const std::vector<SupportPoint>& pts, std::vector<Tria
     from_smaller[edges] = f;
     edges += (a >= 0) & !outer[f];
   }
-  out.resize(2 * static_cast<std::size_t>(m));  // 2m - 2 - h triangles, and a slot to spare
+  // Written into a scratch buffer and copied: resizing out itself would
+  // zero 2m triangles first on every call.
+  std::vector<Triangle>& tris = ws.tris;
+  grow(tris, 2 * static_cast<std::size_t>(m));  // 2m - 2 - h triangles, and a slot to spare
   int count = 0;
   for (int i = 0; i < edges; ++i) {
     const int f = from_smaller[i];
     const int a = tri.org(f), c = tri.org(tri.onext(f) ^ 1);
-    out[count] = {a, tri.org(f ^ 1), c};
+    tris[count] = {a, tri.org(f ^ 1), c};
     count += a < c;
   }
-  out.resize(count);
+  out.assign(tris.begin(), tris.begin() + count);
   st.triangles = count;
   st.degenerate = count == 0;
   if (st.degenerate) st.hull_vertices = 0;
