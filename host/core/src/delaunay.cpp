@@ -549,18 +549,9 @@ void delaunay_triangulate(const std::vector<SupportPoint>& pts, std::vector<Tria
   st.input_points = static_cast<int>(pts.size());
   out.clear();
 
-  // Range check, and whether the input is in raster order already.
-  const std::size_t n = pts.size();
-  bool raster = true;
-  for (std::size_t i = 0; i < n; ++i) {
-    const SupportPoint& q = pts[i];
-    if (static_cast<unsigned>(q.x) > static_cast<unsigned>(kDelaunayMaxCoord) ||
-        static_cast<unsigned>(q.y) > static_cast<unsigned>(kDelaunayMaxCoord))
-      bad_point(i, q);
-    if (i > 0) raster &= (pts[i - 1].y < q.y) | ((pts[i - 1].y == q.y) & (pts[i - 1].x <= q.x));
-  }
   // Distinct points in raster order (p) and their input indices (orig):
   // the first occurrence of each (x, y) in input order.
+  const std::size_t n = pts.size();
   std::vector<XY>& p = ws.p;
   std::vector<int>& orig = ws.orig;
   p.resize(n);
@@ -575,9 +566,19 @@ void delaunay_triangulate(const std::vector<SupportPoint>& pts, std::vector<Tria
     min_x = std::min<int>(min_x, v.x);
     max_x = std::max<int>(max_x, v.x);
   };
-  if (raster) {
-    for (std::size_t i = 0; i < n; ++i) keep(static_cast<int>(i));
-  } else {
+  // One pass: the range check, whether the input is in raster order
+  // already, and the points kept as if it were (the F4 stream is).
+  bool raster = true;
+  for (std::size_t i = 0; i < n; ++i) {
+    const SupportPoint& q = pts[i];
+    if (static_cast<unsigned>(q.x) > static_cast<unsigned>(kDelaunayMaxCoord) ||
+        static_cast<unsigned>(q.y) > static_cast<unsigned>(kDelaunayMaxCoord))
+      bad_point(i, q);
+    if (i > 0) raster &= (pts[i - 1].y < q.y) | ((pts[i - 1].y == q.y) & (pts[i - 1].x <= q.x));
+    keep(static_cast<int>(i));
+  }
+  if (!raster) {  // sorted, and kept again
+    m = 0, min_x = kDelaunayMaxCoord, max_x = 0;
     std::vector<std::uint64_t>& key = ws.key;
     key.resize(n);
     for (std::size_t i = 0; i < n; ++i)
