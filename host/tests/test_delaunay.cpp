@@ -6,10 +6,12 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdint>
 #include <map>
 #include <random>
 #include <set>
 #include <stdexcept>
+#include <tuple>
 #include <utility>
 
 #include "elas/delaunay.hpp"
@@ -155,6 +157,89 @@ std::vector<SupportPoint> random_points(int n, int w, int h, unsigned seed, bool
     std::sort(pts.begin(), pts.end(),
               [](const SupportPoint& a, const SupportPoint& b) { return std::tie(a.y, a.x) < std::tie(b.y, b.x); });
   return pts;
+}
+
+// Golden sets for the regression test of the exact output (raw mt19937
+// draws, no distributions: the same sets with any standard library).
+std::uint64_t fnv(std::uint64_t h, std::int64_t v) {
+  for (int i = 0; i < 8; ++i) h = (h ^ ((static_cast<std::uint64_t>(v) >> (8 * i)) & 0xFF)) * 0x100000001B3ull;
+  return h;
+}
+// The triangles in output order, and as a set (each rotated to start at its
+// smallest index, sorted), with the statistics that describe the output.
+std::pair<std::uint64_t, std::uint64_t> golden_hashes(const std::vector<std::vector<SupportPoint>>& sets) {
+  std::uint64_t ordered = 0xCBF29CE484222325ull, as_set = 0xCBF29CE484222325ull;
+  for (const auto& pts : sets) {
+    DelaunayStats st;
+    const std::vector<Triangle> tris = delaunay_triangulate(pts, &st);
+    std::vector<Triangle> canon = tris;
+    for (Triangle& t : canon) std::rotate(t.begin(), std::min_element(t.begin(), t.end()), t.end());
+    std::sort(canon.begin(), canon.end());
+    for (auto* h : {&ordered, &as_set}) {
+      *h = fnv(*h, st.triangles);
+      *h = fnv(*h, st.hull_vertices);
+      *h = fnv(*h, st.duplicates);
+      *h = fnv(*h, st.degenerate);
+    }
+    for (const Triangle& t : tris)
+      for (int v : t) ordered = fnv(ordered, v);
+    for (const Triangle& t : canon)
+      for (int v : t) as_set = fnv(as_set, v);
+  }
+  return {ordered, as_set};
+}
+void raster_sort(std::vector<SupportPoint>& pts) {
+  std::stable_sort(pts.begin(), pts.end(),
+                   [](const SupportPoint& a, const SupportPoint& b) { return std::tie(a.y, a.x) < std::tie(b.y, b.x); });
+}
+// Raster-ordered sets with many collinear and cocircular points: small
+// boxes, lattices of step 1..4 with points removed, duplicates, single rows
+// and columns, two rows, rows of points 8 px apart (the SPEC H2 rule's
+// slivers), and a few shuffled (the sorting path).
+std::vector<std::vector<SupportPoint>> golden_sets() {
+  std::mt19937 rng(20261221);
+  std::vector<std::vector<SupportPoint>> sets;
+  for (int k = 0; k < 400; ++k) {
+    const int w = 1 + static_cast<int>(rng() % 40), h = 1 + static_cast<int>(rng() % 25);
+    const int step = 1 + static_cast<int>(rng() % 4), keep = static_cast<int>(rng() % 101);
+    std::vector<SupportPoint> pts;
+    for (int y = 0; y < h; y += step)
+      for (int x = 0; x < w; x += step)
+        if (static_cast<int>(rng() % 100) < keep) {
+          pts.push_back({x, y, 0});
+          if (rng() % 16 == 0) pts.push_back({x, y, 1});  // a duplicate
+        }
+    if (k % 10 == 9) std::shuffle(pts.begin(), pts.end(), rng);
+    sets.push_back(pts);
+  }
+  for (int k = 0; k < 200; ++k) {  // random points in small boxes
+    const int n = 3 + static_cast<int>(rng() % 80), w = 2 + static_cast<int>(rng() % 14), h = 1 + static_cast<int>(rng() % 14);
+    std::vector<SupportPoint> pts;
+    for (int i = 0; i < n; ++i) pts.push_back({static_cast<int>(rng() % w), static_cast<int>(rng() % h), 0});
+    raster_sort(pts);
+    sets.push_back(pts);
+  }
+  for (int len : {2, 3, 7, 64}) {  // one row, one column, two rows
+    std::vector<SupportPoint> row, col, two;
+    for (int i = 0; i < len; ++i) {
+      row.push_back({3 * i, 5, 0});
+      col.push_back({9, 2 * i, 0});
+    }
+    for (int y : {4, 11})
+      for (int i = 0; i < len; ++i) two.push_back({5 * i + (y == 11 ? 2 : 0), y, 0});
+    sets.insert(sets.end(), {row, col, two});
+  }
+  for (int k = 0; k < 3; ++k) {  // frame-sized: rows of points 8 px apart, and sparse random points
+    std::vector<SupportPoint> slivers, sparse;
+    for (int y = 4; y < 371; ++y)
+      for (int x = 13 + static_cast<int>(rng() % 8); x < 1237; x += 8)
+        if (rng() % 100 < 12u) slivers.push_back({x, y, 0});
+    for (int i = 0; i < 20000; ++i)
+      sparse.push_back({static_cast<int>(rng() % 1242), static_cast<int>(rng() % 375), 0});
+    raster_sort(sparse);
+    sets.insert(sets.end(), {slivers, sparse});
+  }
+  return sets;
 }
 
 }  // namespace
@@ -421,4 +506,28 @@ TEST_CASE("delaunay_reserve and prior_reserve change no result", "[delaunay][pri
   const PriorStats st2 = rasterize_prior(reserved, pts, before, 64, HostParams{});
   CHECK(st2.pixels == st.pixels);
   CHECK(reserved.words == fb.words);
+}
+
+// The triangulation is fixed among the cocircular ties by the algorithm's
+// merge order and strict tests; the prior, the dense output and their
+// recorded hashes (cli/v2_outputs.sha256) depend on that choice (SPEC §8
+// allows any, so long as it is deterministic). The hashes below are those of
+// the implementation at commit 51eedcb (before the 2026-12-21 speed work),
+// computed on the same sets: a faster H3 must give the same triangles, in
+// the same order. A change of the tie choice changes both (checked when the
+// hashes were recorded: taking the right candidate on a cocircular tie
+// gives 0x4D50BF7C12279E5B / 0x1D08190C12C3BEDB).
+TEST_CASE("the same triangles, in the same order, as before the 2026-12-21 speed work", "[delaunay]") {
+  const auto sets = golden_sets();
+  std::size_t points = 0;
+  for (const auto& pts : sets) {
+    points += pts.size();
+    const auto tris = delaunay_triangulate(pts);
+    check_delaunay(pts, tris, pts.size() <= 100);
+  }
+  CHECK(sets.size() == 618);
+  CHECK(points == 112105);
+  const auto [ordered, as_set] = golden_hashes(sets);
+  CHECK(as_set == 0x123EBDFF1F244B48ull);
+  CHECK(ordered == 0x212E353F004CC398ull);
 }
