@@ -4,7 +4,7 @@
 #include <catch2/catch.hpp>
 
 #include <algorithm>
-#include <algorithm>
+#include <array>
 #include <random>
 #include <stdexcept>
 
@@ -33,6 +33,28 @@ Plane plane(std::int64_t a, std::int64_t b, std::int64_t c, std::int64_t den) {
   p.den = den;
   p.valid = true;
   return p;
+}
+
+// The prior of every pixel by the per-pixel rule (triangle_covers +
+// plane_prior over each triangle's clipped bounding box), each pixel in at
+// most one triangle; `covered` counts the pixels given a prior.
+std::vector<int> expected_prior(const std::vector<SupportPoint>& pts, const std::vector<Triangle>& tris, int w, int h,
+                                int disp, const HostParams& hp, long long& covered) {
+  std::vector<int> want(static_cast<std::size_t>(w) * h, kNone);
+  covered = 0;
+  for (const auto& t : tris) {
+    const SupportPoint &a = pts[t[0]], &b = pts[t[1]], &c = pts[t[2]];
+    const Plane pl = fit_plane(a, b, c);
+    if (!plane_slope_ok(pl, hp)) continue;
+    for (int y = std::max(0, std::min({a.y, b.y, c.y})); y <= std::min(h - 1, std::max({a.y, b.y, c.y})); ++y)
+      for (int x = std::max(0, std::min({a.x, b.x, c.x})); x <= std::min(w - 1, std::max({a.x, b.x, c.x})); ++x)
+        if (triangle_covers(a, b, c, x, y)) {
+          REQUIRE(want[static_cast<std::size_t>(y) * w + x] == kNone);
+          want[static_cast<std::size_t>(y) * w + x] = plane_prior(pl, x, y, disp);
+          ++covered;
+        }
+  }
+  return want;
 }
 
 }  // namespace
@@ -462,20 +484,8 @@ TEST_CASE("dense raster sets (the span kernel's case): prior = formula at every 
     const HostParams hp;
     FrameBuffer fb = blank_frame(w, h, 0x0000BEEFu);
     const PriorStats st = rasterize_prior(fb, pts, tris, disp, hp);
-    std::vector<int> want(static_cast<std::size_t>(w) * h, kNone);
     long long covered = 0;
-    for (const auto& t : tris) {
-      const SupportPoint &a = pts[t[0]], &b = pts[t[1]], &c = pts[t[2]];
-      const Plane pl = fit_plane(a, b, c);
-      if (!plane_slope_ok(pl, hp)) continue;
-      for (int y = std::max(0, std::min({a.y, b.y, c.y})); y <= std::min(h - 1, std::max({a.y, b.y, c.y})); ++y)
-        for (int x = std::max(0, std::min({a.x, b.x, c.x})); x <= std::min(w - 1, std::max({a.x, b.x, c.x})); ++x)
-          if (triangle_covers(a, b, c, x, y)) {
-            REQUIRE(want[static_cast<std::size_t>(y) * w + x] == kNone);
-            want[static_cast<std::size_t>(y) * w + x] = plane_prior(pl, x, y, disp);
-            ++covered;
-          }
-    }
+    const std::vector<int> want = expected_prior(pts, tris, w, h, disp, hp, covered);
     for (int y = 0; y < h; ++y)
       for (int x = 0; x < w; ++x) {
         REQUIRE(fb.prior(x, y) == want[static_cast<std::size_t>(y) * w + x]);
@@ -615,4 +625,31 @@ TEST_CASE("triangle soups: slivers, degenerate, edge-sharing and large triangles
   }
   CHECK(wrong_owners == 0);
   CHECK(sharing_checked > 10000);
+}
+
+TEST_CASE("rasterize_prior reuses its scratch: a smaller frame after a larger one equals the per-pixel rule", "[prior]") {
+  // The counting sort keeps each triangle's top row in thread-local scratch
+  // sized by the largest call so far; a later call with fewer triangles and
+  // fewer rows must not read the earlier call's entries.
+  std::mt19937 rng(5);
+  const HostParams hp;
+  for (const auto& [w, h, n] : {std::array<int, 3>{300, 200, 3000}, {40, 25, 30}, {120, 60, 400}, {17, 9, 6}}) {
+    std::vector<SupportPoint> pts;
+    for (int i = 0; i < n; ++i)
+      pts.push_back({static_cast<int>(rng() % (w + 4)), static_cast<int>(rng() % (h + 4)), static_cast<int>(rng() % 40)});
+    add_corners(pts, w, h);
+    const auto tris = delaunay_triangulate(pts);
+    FrameBuffer fb = blank_frame(w, h, 0x01FF1234u);
+    const PriorStats st = rasterize_prior(fb, pts, tris, 48, hp);
+    long long covered = 0, wrong = 0;
+    const std::vector<int> want = expected_prior(pts, tris, w, h, 48, hp, covered);
+    for (int y = 0; y < h; ++y)
+      for (int x = 0; x < w; ++x)
+        wrong += fb.prior(x, y) != want[static_cast<std::size_t>(y) * w + x] ||
+                 (fb.words[fb.idx(x, y)] & 0xFFFFu) != 0x1234u;
+    INFO(w << "x" << h << ", " << n << " points");
+    CHECK(wrong == 0);
+    CHECK(st.pixels == covered);
+    CHECK(covered > 0);
+  }
 }

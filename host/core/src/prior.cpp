@@ -462,7 +462,7 @@ constexpr long long kBoxScanMaxPixels = 48;
 namespace {
 // Triangles by top row (rasterize_prior), kept per thread.
 struct PriorScratch {
-  std::vector<int> start, order;
+  std::vector<int> start, order, top;
 };
 PriorScratch& prior_scratch() {
   static thread_local PriorScratch s;
@@ -475,6 +475,7 @@ void prior_reserve(int height, std::size_t triangles) {
   const std::size_t rows = static_cast<std::size_t>(std::max(height, 0)) + 2;
   if (s.start.size() < rows) s.start.resize(rows);
   if (s.order.size() < triangles) s.order.resize(triangles);
+  if (s.top.size() < triangles) s.top.resize(triangles);
 }
 
 PriorStats rasterize_prior(FrameBuffer& fb, const std::vector<SupportPoint>& pts, const std::vector<Triangle>& tris,
@@ -482,6 +483,12 @@ PriorStats rasterize_prior(FrameBuffer& fb, const std::vector<SupportPoint>& pts
   PriorStats st;
   st.triangles = static_cast<int>(tris.size());
   const std::int64_t dmax = disp_num - 1;
+  // Every point with coordinates in 0..2^14-1 and d in 0..dmax <= 255 (every
+  // real frame): then every triangle is fast_eligible, and the per-triangle
+  // test is skipped.
+  bool all_eligible = dmax <= 255;
+  for (const SupportPoint& p : pts)
+    all_eligible &= static_cast<unsigned>(p.x | p.y) < 16384u && p.d >= 0 && p.d <= dmax;
   // Triangles by their top row (counting sort), so that the frame is
   // written in a sliding window of rows rather than all over: the order of
   // the triangles does not change the result (each pixel has one owner).
@@ -492,9 +499,14 @@ PriorStats rasterize_prior(FrameBuffer& fb, const std::vector<SupportPoint>& pts
   const auto top_row = [&](const Triangle& t) {
     return std::clamp(std::min({pts[t[0]].y, pts[t[1]].y, pts[t[2]].y}), 0, fb.height);
   };
-  for (const Triangle& t : tris) ++start[top_row(t) + 1];
+  std::vector<int>& top_of = prior_scratch().top;  // each triangle's top row, computed once
+  top_of.resize(tris.size());
+  for (std::size_t i = 0; i < tris.size(); ++i) {
+    top_of[i] = top_row(tris[i]);
+    ++start[static_cast<std::size_t>(top_of[i]) + 1];
+  }
   for (std::size_t y = 1; y < start.size(); ++y) start[y] += start[y - 1];
-  for (std::size_t i = 0; i < tris.size(); ++i) order[start[top_row(tris[i])]++] = static_cast<int>(i);
+  for (std::size_t i = 0; i < tris.size(); ++i) order[start[static_cast<std::size_t>(top_of[i])]++] = static_cast<int>(i);
   // Bands of rows [y0, y1) on separate threads: each clears its rows and
   // rasterizes every triangle that reaches them, clipped to them; a
   // triangle's plane is counted by the band of its (clamped) top row.
@@ -514,7 +526,8 @@ PriorStats rasterize_prior(FrameBuffer& fb, const std::vector<SupportPoint>& pts
       const bool counts = !banded || (owner_row >= y0 && owner_row < y1);
       if (!counts && (bottom < y0 || top >= y1)) continue;
       RasterTriangle rt;
-      if (fast_eligible(p0, p1, p2, dmax)) {
+      const bool eligible = all_eligible || fast_eligible(p0, p1, p2, dmax);
+      if (eligible) {
         // Every coordinate in 0..2^14-1 and every d in 0..dmax <= 255: Den,
         // A and B in 32 bits from the vertex differences (the same
         // determinants as fit_plane), and C from the plane through v0,
@@ -566,7 +579,7 @@ PriorStats rasterize_prior(FrameBuffer& fb, const std::vector<SupportPoint>& pts
       rt.xmax = std::min(fb.width - 1, std::max({v0.x, v1.x, v2.x}));
       if (rt.ymin > rt.ymax || rt.xmin > rt.xmax) continue;
       rt.inv = rt.recip ? reciprocal(rt.pl.den) : 0;
-      const bool fast = rt.recip && static_cast<unsigned>(v0.x | v0.y | v1.x | v1.y | v2.x | v2.y) < 16384u;
+      const bool fast = rt.recip && (eligible || static_cast<unsigned>(v0.x | v0.y | v1.x | v1.y | v2.x | v2.y) < 16384u);
       const long long box = static_cast<long long>(rt.xmax - rt.xmin + 1) * (rt.ymax - rt.ymin + 1);
       bs.pixels += !fast                         ? raster_spans(fb, rt, dmax)
                    : box <= kBoxScanMaxPixels ? raster_box(fb, rt)
