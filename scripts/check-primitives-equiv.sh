@@ -61,7 +61,7 @@ check() {  # module, files, steps, [chparam args], label
 }
 
 c=$root/rtl/common
-pa="$c/dsp_alu48.sv $c/simd_add.sv $c/xor_full_adder.sv $c/popcount_array.sv"
+pa="$c/elas_latency_pkg.sv $c/dsp_alu48.sv $c/simd_add.sv $c/xor_full_adder.sv $c/popcount_array.sv"
 if [[ $mode != --quick ]]; then
   check popcount_array "$pa" 8 "-chparam Lanes 3 -chparam Width 80 -chparam UserWidth 1" "popcount_array 3 x 80 bits (8 cycles)"
 fi

@@ -104,4 +104,9 @@ module lr_check #(
   assign ok_o   = ok_q;
   assign disp_o = disp_q;
   assign user_o = user_o_q;
+
+`ifndef SYNTHESIS
+  latency_check #(.Width(UserWidth), .Latency(elas_latency_pkg::lr_check_latency(NumDisp))) u_latency (
+    .clk_i, .en_i, .in_i(user_i), .out_i(user_o));
+`endif
 endmodule

@@ -35,7 +35,7 @@ module median3x3 #(
   output logic [DataWidth-1:0]   med_o,
   output logic [UserWidth-1:0]   user_o
 );
-  localparam int unsigned Latency = 10;
+  localparam int unsigned Latency = elas_latency_pkg::median3x3_latency(DataWidth);
   localparam logic [DataWidth-1:0] FillV = DataWidth'(Fill);
 
   function automatic logic [DataWidth-1:0] min2(input logic [DataWidth-1:0] a, input logic [DataWidth-1:0] b);

@@ -40,6 +40,12 @@ module min_tree #(
   output logic [TapBlocks*ValWidth-1:0] tap_min_o
 );
   localparam int unsigned P = 1 << Levels;
+  // One register every LevelsPerStage levels and after the last.
+  localparam int unsigned Latency = (Levels + LevelsPerStage - 1) / LevelsPerStage;
+  if (Levels == $clog2(Lanes) && Latency != elas_latency_pkg::min_tree_latency(Lanes, LevelsPerStage))
+  begin : g_bad_latency
+    $error("min_tree: elas_latency_pkg::min_tree_latency does not match the register levels");
+  end
   localparam int unsigned TapBits = TapBlocks * (ValWidth + 1);
 
   // Level 0: the padded lanes. A node's record is {valid, value}; the index
@@ -137,6 +143,11 @@ module min_tree #(
   assign min_o   = g_lvl[Levels].x;
   assign idx_o   = g_lvl[Levels].i;
   assign user_o  = g_lvl[Levels].u;
+`ifndef SYNTHESIS
+  if (Latency > 0) begin : g_latency_check
+    latency_check #(.Width(UserWidth), .Latency(Latency)) u_latency (.clk_i, .en_i, .in_i(user_i), .out_i(user_o));
+  end
+`endif
   always_comb begin
     for (int b = 0; b < TapBlocks; b++) begin
       tap_valid_o[b]                   = g_lvl[Levels].t[b*(ValWidth+1) + ValWidth];

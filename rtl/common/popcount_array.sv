@@ -51,7 +51,13 @@ module popcount_array #(
 );
   localparam int unsigned NA     = DspXor ? Width : (Width + 2) / 3;  // level-A values per lane
   localparam int unsigned WA     = DspXor ? 1 : 2;                    // and their width
-  localparam int unsigned Stages = $clog2(NA);
+  // 1 + Stages enabled cycles (elas_latency_pkg::popcount_array_latency):
+  // the tree of Stages adder levels reduces the NA level-A values to one.
+  localparam int unsigned Latency = elas_latency_pkg::popcount_array_latency(Width, DspXor);
+  localparam int unsigned Stages  = Latency - 1;
+  if ((1 << Stages) < NA || (Stages > 0 && (1 << (Stages - 1)) >= NA)) begin : g_bad_latency
+    $error("popcount_array: elas_latency_pkg::popcount_array_latency does not match the adder tree");
+  end
 
   // values per lane after stage s, and their field width
   function automatic int unsigned n_at(input int unsigned s);
@@ -160,7 +166,6 @@ module popcount_array #(
   // the same tree of additions, every signal of a lane in machine words
   // instead of fields spread over 48-bit slices; then Latency enabled
   // registers.
-  localparam int unsigned Latency = 1 + Stages;
 
   logic [Lanes*Width-1:0]    x_all;
   logic [Lanes*OutWidth-1:0] count_d;

@@ -35,12 +35,15 @@ module popcount_split #(
   // clamped, so that a bad LutLanes stops at the check below only
   localparam int unsigned LutN     = LutLanes > Lanes ? Lanes : LutLanes;
   localparam int unsigned XorLanes = Lanes - LutN;
-  localparam int unsigned LatXor   = 1 + $clog2(Width);              // popcount_array DspXor = 1
-  localparam int unsigned LatLut   = 1 + $clog2((Width + 2) / 3);    // DspXor = 0
+  localparam int unsigned LatXor   = elas_latency_pkg::popcount_array_latency(Width, 1'b1);
+  localparam int unsigned LatLut   = elas_latency_pkg::popcount_array_latency(Width, 1'b0);
   localparam int unsigned Pad      = LatXor - LatLut;
 
   if (LutLanes > Lanes || Width < 4) begin : g_bad_split
     $error("popcount_split: LutLanes must be 0..Lanes and Width >= 4");
+  end
+  if (LatXor != elas_latency_pkg::popcount_split_latency(Width)) begin : g_bad_latency
+    $error("popcount_split: elas_latency_pkg::popcount_split_latency is not the DSP-XOR latency");
   end
 
   if (XorLanes > 0) begin : g_xor

@@ -126,4 +126,9 @@ module second_min #(
     .valid_o, .min_o, .idx_o(idx_unused), .user_o,
     .tap_valid_o(tapv_unused), .tap_min_o(tapm_unused)
   );
+
+`ifndef SYNTHESIS
+  latency_check #(.Width(UserWidth), .Latency(elas_latency_pkg::second_min_latency(Lanes, Block, LevelsPerStage)))
+    u_latency (.clk_i, .en_i, .in_i(user_i), .out_i(user_o));
+`endif
 endmodule

@@ -7,16 +7,17 @@
 // while the pixel input is empty, while the grid row of the centre is not
 // loaded, or while the output skid buffer is full.
 //
-// Stages of centre p (k = steps after stage 0):
-//   3        census of L and R (stereo_census)
-//   3..Sh    XOR with the D delayed right descriptors, popcount_array (Lp steps)
+// Stages of centre p (k = steps after stage 0; every block latency comes
+// from elas_latency_pkg):
+//   Lc       census of L and R (stereo_census, Lc = 3)
+//   Lc..Sh   XOR with the D delayed right descriptors, popcount_split (Lp steps)
 //   Sh-1     grid mask read, prior (delayed through block RAM), dmax
 //   Se=Sh+1  penalised cost per lane (dense_cost)
 //   Se..St   argmin, ties to the smallest d (min_tree, Lt steps)
 //   St..     sub-pixel offset (dense_subpixel, Ls steps; SUBPIXEL_EN)
 //   Se       LR accumulators; left result delayed to Sr = Se + D + 1
-//   Sr+1     LR verdict, DISP16 pushed into the output skid buffer, or into
-//            the 3x3 median (dense_median, MEDIAN = 3), which pushes the
+//   Sr+1     LR verdict (lr_check), DISP16 pushed into the output skid
+//            buffer, or into the 3x3 median (dense_median, MEDIAN = 3), which pushes the
 //            centre W + 12 steps later
 //
 // start_i with a configuration outside SPEC §10 pulses err_config_o and
@@ -86,25 +87,28 @@ module dense_core #(
   localparam int unsigned PosWidth  = 14;                       // signed centre position
   localparam int unsigned ColWidth  = $clog2(MaxGridCols);
   localparam int unsigned RowWidth  = 12;
-  // popcount_split latency (any LutLanes): 1 + clog2(Bits)
-  localparam int unsigned Lp        = 1 + $clog2(Bits);
-  localparam int unsigned Sh        = 3 + Lp;
-  localparam int unsigned Lt        = $clog2(NumDisp);            // min_tree, 1 level per stage
-  localparam int unsigned Ls        = 10;                         // dense_subpixel latency
+  // Block latencies (elas_latency_pkg): census, popcount_split (any
+  // LutLanes), min_tree (1 level per stage), dense_subpixel, lr_check.
+  localparam int unsigned Lc        = elas_latency_pkg::stereo_census_latency(DenseWindow);
+  localparam int unsigned Lp        = elas_latency_pkg::popcount_split_latency(Bits);
+  localparam int unsigned Sh        = Lc + Lp;
+  localparam int unsigned Lt        = elas_latency_pkg::min_tree_latency(NumDisp, 1);
+  localparam int unsigned Ls        = elas_latency_pkg::dense_subpixel_latency(NumDisp);
+  localparam int unsigned Llr       = elas_latency_pkg::lr_check_latency(NumDisp);
   localparam int unsigned DlDelay   = NumDisp - Lt - Ls;          // delay_ram offset: St + Ls -> Sr
   localparam int unsigned ValWidth  = DispWidth + 4;              // 16 d + f
   localparam int unsigned DlDepth   = 1 << $clog2(DlDelay + 1);
   localparam int unsigned PriorDepth = 1 << $clog2(Rd * MaxWidth + Rd + Sh);
   localparam int unsigned PriorAddr  = $clog2(PriorDepth);
   // Steps after reset until the {emit, last} side band at the output has
-  // crossed only reset or written stages: from the reset register side_e_q
-  // through min_tree (Lt), dense_subpixel (Ls), the left-result delay RAM
-  // (DlDelay + 1) and the LR check (2), plus one. Pushes before that are
-  // stale; a real pixel comes out after rd rows more, so none is masked (a
-  // larger count lost the first pixels of a first frame narrower than
-  // ~(D + Sh) / rd). The median's flags (11 un-reset steps) are flushed by
-  // then too: it counts nothing before warm.
-  localparam int unsigned WarmSteps  = Lt + Ls + DlDelay + 1 + 2 + 1;
+  // crossed only reset or written stages (warmup_gate): from the reset
+  // register side_e_q through min_tree (Lt), dense_subpixel (Ls), the
+  // left-result delay RAM (DlDelay + 1) and the LR check (Llr), plus one.
+  // Pushes before that are stale; a real pixel comes out after rd rows
+  // more, so none is masked (a larger count lost the first pixels of a
+  // first frame narrower than ~(D + Sh) / rd). The median's flags (11
+  // un-reset steps) are flushed by then too: it counts nothing before warm.
+  localparam int unsigned WarmSteps  = Lt + Ls + DlDelay + 1 + Llr + 1;
   localparam int unsigned MetaWidth  = 3 + DispWidth + ColWidth + RowWidth;
 
   // ---- configuration -------------------------------------------------------
@@ -176,56 +180,47 @@ module dense_core #(
   logic adv, pix_ok, grid_ok, out_ok;
   assign adv = run_q && pix_ok && grid_ok && out_ok;
 
-  // ---- pixel input (skid buffer, bad-frame rules) --------------------------
-  logic        pin_valid, pin_ready, pin_last;
-  logic [31:0] pin_data;
-  axis_skid_buffer #(.DataWidth(33)) u_pix_skid (
-    .clk_i, .rst_ni,
-    .s_valid_i(s_axis_pix_tvalid), .s_ready_o(s_axis_pix_tready), .s_data_i({s_axis_pix_tlast, s_axis_pix_tdata}),
-    .m_valid_o(pin_valid), .m_ready_i(pin_ready), .m_data_o({pin_last, pin_data})
-  );
-
+  // ---- pixel input (axis_frame_guard: skid buffer, SPEC §10 bad frames) ---
+  logic        pin_valid, pin_ready;
+  logic [31:0] pin_data;    // zeros after a short frame
   logic [DimWidth-1:0] in_x_q, in_y_q;
-  logic past_end_q, short_q, drop_q;
+  logic past_end_q;
   logic need_pix, in_last, take_pix;
   logic [31:0] pix;
 
-  assign need_pix  = !past_end_q && !short_q;
-  assign pix_ok    = !need_pix || (pin_valid && !drop_q);
-  assign pin_ready = drop_q || (run_q && need_pix && grid_ok && out_ok);
+  assign need_pix  = !past_end_q;
+  assign pix_ok    = !need_pix || pin_valid;
+  assign pin_ready = run_q && need_pix && grid_ok && out_ok;
   assign take_pix  = adv && need_pix;
   assign in_last   = in_x_q == wm1_q && in_y_q == hm1_q;
   assign pix       = take_pix ? pin_data : 32'd0;
   logic [6:0] pix_flags_unused;   // prior flag bits 1..7 are reserved (0)
   assign pix_flags_unused = pix[31:25];
-  assign err_short_o = take_pix && pin_last && !in_last;
-  assign err_long_o  = take_pix && in_last && !pin_last;
+
+  axis_frame_guard #(.DataWidth(32), .Skid(1'b1)) u_pix_guard (
+    .clk_i, .rst_ni, .start_i(go),
+    .s_valid_i(s_axis_pix_tvalid), .s_ready_o(s_axis_pix_tready), .s_data_i(s_axis_pix_tdata),
+    .s_last_i(s_axis_pix_tlast),
+    .valid_o(pin_valid), .ready_i(pin_ready), .data_o(pin_data), .last_i(in_last),
+    .err_short_o, .err_long_o);
 
   always_ff @(posedge clk_i) begin
     if (!rst_ni) begin
       in_x_q     <= '0;
       in_y_q     <= '0;
       past_end_q <= 1'b1;
-      short_q    <= 1'b0;
-      drop_q     <= 1'b0;
-    end else begin
-      if (go) begin
-        in_x_q     <= '0;
-        in_y_q     <= '0;
-        past_end_q <= 1'b0;
-        short_q    <= 1'b0;
-      end else if (adv && !past_end_q) begin
-        if (in_last) past_end_q <= 1'b1;
-        if (take_pix && pin_last && !in_last) short_q <= 1'b1;
-        if (in_x_q == wm1_q) begin
-          in_x_q <= '0;
-          in_y_q <= in_y_q + 1'b1;
-        end else begin
-          in_x_q <= in_x_q + 1'b1;
-        end
+    end else if (go) begin
+      in_x_q     <= '0;
+      in_y_q     <= '0;
+      past_end_q <= 1'b0;
+    end else if (adv && !past_end_q) begin
+      if (in_last) past_end_q <= 1'b1;
+      if (in_x_q == wm1_q) begin
+        in_x_q <= '0;
+        in_y_q <= in_y_q + 1'b1;
+      end else begin
+        in_x_q <= in_x_q + 1'b1;
       end
-      if (take_pix && in_last && !pin_last) drop_q <= 1'b1;
-      else if (drop_q && pin_valid && pin_last) drop_q <= 1'b0;
     end
   end
 
@@ -356,7 +351,7 @@ module dense_core #(
     if (adv) prior_r <= prior_ram;
   end
 
-  // ---- census of L and R -------------------------------------------------------
+  // ---- census of L and R (Lc steps) ---------------------------------------------
   logic [Bits-1:0] desc_l, desc_r;
   stereo_census #(.Window(DenseWindow), .Depth(MaxWidth)) u_census (
     .clk_i, .en_i(adv), .addr_i(XWidth'(in_x_q)), .pix_l_i(pix[7:0]), .pix_r_i(pix[15:8]),
@@ -443,13 +438,8 @@ module dense_core #(
   );
 
   // The delay RAM and the un-reset stages hold stale beats after reset.
-  logic [$clog2(WarmSteps+1)-1:0] warm_q;
   logic warm;
-  assign warm = warm_q == ($clog2(WarmSteps+1))'(WarmSteps);
-  always_ff @(posedge clk_i) begin
-    if (!rst_ni) warm_q <= '0;
-    else if (adv && !warm) warm_q <= warm_q + 1'b1;
-  end
+  warmup_gate #(.Steps(WarmSteps)) u_warm (.clk_i, .rst_ni, .en_i(adv), .warm_o(warm));
 
   // ---- median (MEDIAN = 3) -----------------------------------------------------------
   // It sees only the frames it filters: a frame without it would leave its

@@ -6,10 +6,12 @@
 // is back-pressured until a bank is free; the matcher in turn waits until
 // rows_loaded_o covers the row it needs.
 //
-// Bad frames (SPEC §10): TLAST before the frame's last beat sets err_short_o
-// and the missing beats are generated as zeros (one per cycle); no TLAST on
-// the last beat sets err_long_o and the stream's beats are dropped up to and
-// including the next TLAST (also across a following start_i).
+// Bad frames (SPEC §10) are axis_frame_guard's (no skid buffer: TREADY is
+// combinational from the bank state): TLAST before the frame's last beat
+// sets err_short_o and the missing beats are generated as zeros (one per
+// cycle); no TLAST on the last beat sets err_long_o and the stream's beats
+// are dropped up to and including the next TLAST (also across a following
+// start_i).
 //
 // Parameters: NumDisp (D); MaxGridCols — cells per row the buffer holds.
 // Ports:      start_i — frame start (width_i/height_i/grid_size_i must be
@@ -51,29 +53,36 @@ module dense_grid_buffer #(
   logic [NumDisp-1:0] mem [0:(1 << AddrWidth)-1];
   logic [NumDisp-1:0] rd_q;
 
-  logic                active_q, zero_q, drop_q;
+  logic                active_q;
   logic [$clog2(Words+1)-1:0] word_q;
   logic [ColWidth-1:0] col_q;
   logic [DimWidth-1:0] cols_left_q, rows_left_q;  // pixels from this cell to the row/column end
   logic [RowWidth-1:0] row_q, limit_q;             // limit: the reader's row + 2
 
   logic room, take, last_word, last_col, last_row, last_beat;
-  logic [63:0] beat;
+  logic g_valid, g_ready;
+  logic [63:0] beat;   // zeros after a short frame
   logic [MaskWidth-1:0] cell_word;
 
   // Row r may be written once the reader is at row r-1 or later. limit_q
   // follows read_row_i one cycle late (it only grows, so late is safe) and
   // row_q never passes it, so the test is an equality.
   assign room      = row_q != limit_q;
-  assign take      = active_q && room && !drop_q && (zero_q || s_axis_grid_tvalid);
+  assign g_ready   = active_q && room;
+  assign take      = g_ready && g_valid;
   assign last_word = word_q == ($clog2(Words+1))'(Words - 1);
   assign last_col  = cols_left_q <= DimWidth'(grid_size_i);
   assign last_row  = rows_left_q <= DimWidth'(grid_size_i);
   assign last_beat = last_word && last_col && last_row;
-  assign beat      = zero_q ? 64'd0 : s_axis_grid_tdata;
 
-  assign s_axis_grid_tready = drop_q || (active_q && room && !zero_q);
-  assign rows_loaded_o      = row_q;
+  axis_frame_guard #(.DataWidth(64), .Skid(1'b0)) u_guard (
+    .clk_i, .rst_ni, .start_i,
+    .s_valid_i(s_axis_grid_tvalid), .s_ready_o(s_axis_grid_tready), .s_data_i(s_axis_grid_tdata),
+    .s_last_i(s_axis_grid_tlast),
+    .valid_o(g_valid), .ready_i(g_ready), .data_o(beat), .last_i(last_beat),
+    .err_short_o, .err_long_o);
+
+  assign rows_loaded_o = row_q;
 
   if (Words > 1) begin : g_stage
     logic [64*(Words-1)-1:0] stage_q;
@@ -93,8 +102,6 @@ module dense_grid_buffer #(
   always_ff @(posedge clk_i) begin
     if (!rst_ni) begin
       active_q  <= 1'b0;
-      zero_q    <= 1'b0;
-      drop_q    <= 1'b0;
       word_q    <= '0;
       col_q     <= '0;
       row_q     <= '0;
@@ -103,14 +110,12 @@ module dense_grid_buffer #(
       limit_q <= start_i ? RowWidth'(2) : read_row_i + RowWidth'(2);
       if (start_i) begin
         active_q    <= 1'b1;
-        zero_q      <= 1'b0;
         word_q      <= '0;
         col_q       <= '0;
         row_q       <= '0;
         cols_left_q <= width_i;
         rows_left_q <= height_i;
       end else if (take) begin
-        if (!zero_q && s_axis_grid_tlast && !last_beat) zero_q <= 1'b1;
         if (last_word) begin
           word_q <= '0;
           if (last_col) begin
@@ -127,14 +132,8 @@ module dense_grid_buffer #(
           word_q <= word_q + 1'b1;
         end
       end
-      // Long frame: drop up to and including the next TLAST.
-      if (take && !zero_q && last_beat && !s_axis_grid_tlast) drop_q <= 1'b1;
-      else if (drop_q && s_axis_grid_tvalid && s_axis_grid_tlast) drop_q <= 1'b0;
     end
   end
-
-  assign err_short_o = take && !zero_q && s_axis_grid_tlast && !last_beat;
-  assign err_long_o  = take && !zero_q && last_beat && !s_axis_grid_tlast;
 
   always_ff @(posedge clk_i) begin
     if (take && last_word) mem[{row_q[0], col_q}] <= cell_word[NumDisp-1:0];

@@ -41,7 +41,7 @@ module dense_subpixel #(
   output logic [DispWidth-1:0]         idx_o,
   output logic [UserWidth-1:0]         user_o
 );
-  localparam int unsigned Latency = 10;
+  localparam int unsigned Latency = elas_latency_pkg::dense_subpixel_latency(NumDisp);
   localparam int unsigned Blocks  = (NumDisp + 15) / 16;
   localparam int unsigned XWidth  = CostWidth + 6;   // 33 a + b
   localparam int unsigned YWidth  = CostWidth + 2;   // 2 (a + b)

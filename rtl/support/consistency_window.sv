@@ -153,4 +153,9 @@ module consistency_window #(
   assign x_o       = x_q;
   assign y_o       = y_q;
   assign info_o    = info_q;
+
+`ifndef SYNTHESIS
+  latency_check #(.Width(InfoWidth), .Latency(elas_latency_pkg::consistency_window_latency(Q))) u_latency (
+    .clk_i, .en_i, .in_i(info_i), .out_i(info_o));
+`endif
 endmodule

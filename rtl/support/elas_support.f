@@ -1,7 +1,11 @@
 // Sources of elas_support, packages first, one path a line relative to this
 // file (rtl/README.md, "Source lists": format, readers, rtl.source_lists).
 ../common/elas_regmap_pkg.sv
+../common/elas_latency_pkg.sv
 ../common/axis_skid_buffer.sv
+../common/axis_frame_guard.sv
+../common/warmup_gate.sv
+../common/latency_check.sv
 ../common/axil_slave.sv
 ../common/event_counter.sv
 ../common/elas_ctrl.sv

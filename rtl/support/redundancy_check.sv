@@ -146,6 +146,11 @@ module redundancy_check #(
   assign y_o       = yo_q;
   assign info_o    = infoo_q;
 
+`ifndef SYNTHESIS
+  latency_check #(.Width(InfoWidth), .Latency(elas_latency_pkg::redundancy_check_latency(RedunDistMax))) u_latency (
+    .clk_i, .en_i, .in_i(info_i), .out_i(info_o));
+`endif
+
   logic [EW-1:0] col_top_unused;  // element R: the point itself (LateData)
   assign col_top_unused = col[R*EW +: EW];
 endmodule

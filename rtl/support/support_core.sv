@@ -10,8 +10,10 @@
 // coordinates and a "live" bit (the head is live up to the position that
 // completes the last centre), so the frame ends when the packer sees the
 // centre (W-1, H-1), rows past the image are generated internally (flush),
-// and positions left in the pipeline are dead. After reset the pipeline is
-// purged with dead positions (PurgeSteps cycles, busy_o meanwhile).
+// and positions left in the pipeline are dead. After reset the first Depth
+// steps bring the un-reset pipeline's stale positions to the packer: the
+// warm-up gate (warmup_gate, Depth = elas_latency_pkg::support_core_latency)
+// masks their live bit, the same scheme as dense_core's.
 //
 // start_i (taken only while !busy_o) latches the configuration inputs; it
 // must come at least one cycle after they last changed (elas_ctrl takes no
@@ -77,10 +79,11 @@ module support_core #(
   localparam int unsigned YOff   = 32;            // > Rs + Q + 1
   localparam int unsigned AW     = $clog2(MaxWidth);
   localparam int unsigned DistW  = $clog2(RedunDistMax + 1);
-  // > pipeline depth: census 3 + support_matcher D + 10 (Ws 9) +
-  // consistency_window 7 + redundancy_check 3 = D + 23.
-  localparam int unsigned PurgeSteps = 64 + NumDisp;
-  localparam int unsigned PurgeW = $clog2(PurgeSteps);
+  // Steps from the head position to the record packer (D + 23 at Ws 9):
+  // the positions left in the un-reset pipeline after a reset, masked by
+  // the warm-up gate.
+  localparam int unsigned Depth  = elas_latency_pkg::support_core_latency(SupportWindow, NumDisp, Q,
+                                                                          RedunDistMax);
   localparam int unsigned LiveX  = Q + Rs - 1;    // head x of the last centre
   localparam int unsigned WMin   = (SupportWindow > Q + Rs) ? SupportWindow : Q + Rs;
   localparam int unsigned WMax   = (MaxWidth > 4095) ? 4095 : MaxWidth;
@@ -91,9 +94,8 @@ module support_core #(
   // =====================================================================
   // Control
   // =====================================================================
-  typedef enum logic [1:0] {S_PURGE, S_IDLE, S_RUN} state_e;
+  typedef enum logic {S_IDLE, S_RUN} state_e;
   state_e state_q;
-  logic [PurgeW-1:0] purge_q;
 
   // Configuration check (SPEC §10), registered off the START path (see the
   // header: the inputs are stable for a cycle before start_i).
@@ -121,18 +123,13 @@ module support_core #(
   logic        out_ready;
   logic        adv;
 
-  assign busy       = state_q != S_IDLE || packer_busy;   // also while purging after reset
+  assign busy       = state_q != S_IDLE || packer_busy;
 
   always_ff @(posedge clk_i) begin
     if (!rst_ni) begin
-      state_q <= S_PURGE;
-      purge_q <= '0;
+      state_q <= S_IDLE;
     end else begin
       case (state_q)
-        S_PURGE: begin
-          purge_q <= purge_q + 1;
-          if (purge_q == PurgeW'(PurgeSteps - 1)) state_q <= S_IDLE;
-        end
         S_IDLE: if (start_i && cfg_ok) state_q <= S_RUN;
         S_RUN:  if (packer_done) state_q <= S_IDLE;
         default: state_q <= S_IDLE;
@@ -165,48 +162,42 @@ module support_core #(
   end
 
   // =====================================================================
-  // Input: skid buffer, head counter, bad-frame handling
+  // Input: frame guard (skid buffer, SPEC §10 bad frames), head counter
   // =====================================================================
-  logic        pix_valid, pix_last, pix_pop;
-  logic [31:0] pix_data;       // bytes 2, 3 (prior) are not used here
+  logic        pix_valid, pix_ready;
+  logic [31:0] pix_data;       // bytes 2, 3 (prior) are not used here; zeros after a short frame
   logic [15:0] prior_unused;
   assign prior_unused = pix_data[31:16];
-  axis_skid_buffer #(.DataWidth(33)) u_in (
-    .clk_i, .rst_ni,
-    .s_valid_i(s_axis_pix_tvalid), .s_ready_o(s_axis_pix_tready), .s_data_i({s_axis_pix_tlast, s_axis_pix_tdata}),
-    .m_valid_o(pix_valid), .m_ready_i(pix_pop), .m_data_o({pix_last, pix_data}));
 
   logic [XW-1:0] hx_q;
   logic [YW-1:0] hy_q;
-  logic          short_q, drop_q;
   logic          in_rows_q;      // hy_q <= f_hlast, kept as a flag: off the adv path
-  logic          need_px, px_from_in, px_ok, head_last_px;
+  logic          need_px, px_ok, head_last_px;
 
   assign need_px      = state_q == S_RUN && in_rows_q;
-  assign px_from_in   = need_px && !short_q;
-  assign px_ok        = !px_from_in || (pix_valid && !drop_q);
+  assign px_ok        = !need_px || pix_valid;
   assign head_last_px = hx_q == f_wm1 && hy_q == f_hlast;
-  assign adv          = (state_q == S_PURGE) ||
-                        (state_q == S_RUN && !packer_busy && out_ready && px_ok);
-  assign pix_pop      = drop_q || (adv && px_from_in);
+  assign adv          = state_q == S_RUN && !packer_busy && out_ready && px_ok;
+  assign pix_ready    = need_px && !packer_busy && out_ready;
 
-  assign ev_short = adv && px_from_in && pix_last && !head_last_px;
-  assign ev_long  = adv && px_from_in && !pix_last && head_last_px;
+  axis_frame_guard #(.DataWidth(32), .Skid(1'b1)) u_in (
+    .clk_i, .rst_ni, .start_i(start_i && cfg_ok),
+    .s_valid_i(s_axis_pix_tvalid), .s_ready_o(s_axis_pix_tready), .s_data_i(s_axis_pix_tdata),
+    .s_last_i(s_axis_pix_tlast),
+    .valid_o(pix_valid), .ready_i(pix_ready), .data_o(pix_data), .last_i(head_last_px),
+    .err_short_o(ev_short), .err_long_o(ev_long));
 
   always_ff @(posedge clk_i) begin
     if (!rst_ni) begin
-      hx_q    <= '0;
-      hy_q    <= YW'(YOff);
+      hx_q      <= '0;
+      hy_q      <= YW'(YOff);
       in_rows_q <= 1'b0;
-      short_q <= 1'b0;
-      drop_q  <= 1'b0;
     end else begin
       if (start_i) begin
-        hx_q    <= '0;
-        hy_q    <= YW'(YOff);
+        hx_q      <= '0;
+        hy_q      <= YW'(YOff);
         in_rows_q <= 1'b1;             // a frame that runs has HEIGHT >= 1
-        short_q <= 1'b0;
-      end else if (adv && state_q == S_RUN) begin
+      end else if (adv) begin
         if (hx_q == f_wm1) begin
           hx_q <= '0;
           hy_q <= hy_q + 1;
@@ -215,9 +206,6 @@ module support_core #(
           hx_q <= hx_q + 1;
         end
       end
-      if (ev_short) short_q <= 1'b1;
-      if (ev_long) drop_q <= 1'b1;
-      else if (drop_q && pix_valid && pix_last) drop_q <= 1'b0;
     end
   end
 
@@ -235,51 +223,52 @@ module support_core #(
       cy_h = hy_q - YW'(Rs + 1);
     end
     live_h = state_q == S_RUN && (hy_q < f_live_y || (hy_q == f_live_y && hx_q <= XW'(LiveX)));
-    pl = px_from_in ? pix_data[7:0] : 8'd0;
-    pr = px_from_in ? pix_data[15:8] : 8'd0;
+    pl = need_px ? pix_data[7:0] : 8'd0;
+    pr = need_px ? pix_data[15:8] : 8'd0;
   end
 
   // =====================================================================
-  // F1: census of L and R (stereo_census), 3 cycles
+  // F1: census of L and R (stereo_census, CensusLat steps)
   // =====================================================================
   logic [Bits-1:0] desc_l, desc_r;
   stereo_census #(.Window(SupportWindow), .Depth(MaxWidth)) u_census (
     .clk_i, .en_i(adv), .addr_i(hx_q[AW-1:0]), .pix_l_i(pl), .pix_r_i(pr), .desc_l_o(desc_l), .desc_r_o(desc_r));
 
-  // Centre information, delayed 3 cycles to meet the descriptors.
+  // Centre information, delayed CensusLat steps to meet the descriptors.
+  localparam int unsigned CensusLat = elas_latency_pkg::stereo_census_latency(SupportWindow);
   localparam int unsigned PW = 1 + XW + YW;   // live, x, y
-  logic [PW-1:0] pos_d [0:2];
+  logic [PW-1:0] pos_d [0:CensusLat-1];
   always_ff @(posedge clk_i) begin
     if (adv) begin
       pos_d[0] <= {live_h, cx_h, cy_h};
-      pos_d[1] <= pos_d[0];
-      pos_d[2] <= pos_d[1];
+      for (int k = 1; k < CensusLat; k++) pos_d[k] <= pos_d[k-1];
     end
   end
   logic [XW-1:0] cx_c;
   logic [YW-1:0] cy_c;
   logic          interior, row_first, grow, match_ok;
-  assign cx_c = pos_d[2][YW +: XW];
-  assign cy_c = pos_d[2][0 +: YW];
+  assign cx_c = pos_d[CensusLat-1][YW +: XW];
+  assign cy_c = pos_d[CensusLat-1][0 +: YW];
   assign interior  = cx_c >= XW'(Rs) && cx_c <= f_xint_max && cy_c >= YW'(YOff + Rs) && cy_c <= f_yint_max;
   assign row_first = cx_c <= XW'(Rs);
   assign grow      = cx_c < f_xgrow;
   assign match_ok  = interior && cx_c >= f_xcand && f_dn_ok;
 
   // =====================================================================
-  // F2: support matching and its left-right check, D + 10 cycles (Ws 9)
+  // F2: support matching and its left-right check
+  //     (elas_latency_pkg::support_matcher_latency: D + 10 at Ws 9)
   // =====================================================================
   logic          s_valid;
   logic [7:0]    s_d;
   logic [PW-1:0] s_pos;
   support_matcher #(.NumDisp(NumDisp), .Bits(Bits), .InfoWidth(PW)) u_match (
     .clk_i, .en_i(adv), .desc_l_i(desc_l), .desc_r_i(desc_r), .row_first_i(row_first),
-    .grow_i(grow), .interior_i(interior), .ok_i(match_ok), .info_i(pos_d[2]), .excl_i(f_excl),
+    .grow_i(grow), .interior_i(interior), .ok_i(match_ok), .info_i(pos_d[CensusLat-1]), .excl_i(f_excl),
     .ratio_i(f_ratio), .lr_en_i(f_lr_en), .lr_thresh_i(f_lr_thr),
     .s_valid_o(s_valid), .s_d_o(s_d), .info_o(s_pos));
 
   // =====================================================================
-  // F3: consistency (7 cycles), redundancy (3 cycles)
+  // F3: consistency, redundancy (elas_latency_pkg: 7 and 3 steps)
   // =====================================================================
   logic          c_valid, c_live;
   logic [7:0]    c_d;
@@ -303,16 +292,21 @@ module support_core #(
   // =====================================================================
   // F4: records, output skid buffer
   // =====================================================================
+  // Stale positions after reset: not live until Depth steps have passed.
+  logic warm, k_live_w;
+  warmup_gate #(.Steps(Depth)) u_warm (.clk_i, .rst_ni, .en_i(adv), .warm_o(warm));
+  assign k_live_w = k_live && warm;
+
   logic        rec_valid, rec_last, k_last, k_y_in;
   logic [31:0] rec_data;
   logic [XW-1:0] k_row;
   assign k_row  = XW'(k_y - YW'(YOff));
   assign k_y_in = k_y >= YW'(YOff) && k_y <= f_hlast;
-  assign k_last = k_live && k_x == f_wm1 && k_y == f_hlast;
+  assign k_last = k_live_w && k_x == f_wm1 && k_y == f_hlast;
 
   record_packer #(.CountWidth(24)) u_pack (
-    .clk_i, .rst_ni, .start_i, .en_i(adv && state_q == S_RUN),
-    .kept_i(k_valid && k_live && k_y_in), .x_i(k_x), .y_i(k_row), .d_i(k_d),
+    .clk_i, .rst_ni, .start_i, .en_i(adv),
+    .kept_i(k_valid && k_live_w && k_y_in), .x_i(k_x), .y_i(k_row), .d_i(k_d),
     .last_i(k_last), .abort_i(start_i && !cfg_ok), .ready_i(out_ready),
     .valid_o(rec_valid), .data_o(rec_data), .last_o(rec_last),
     .busy_o(packer_busy), .done_o(packer_done), .count_o(points));
@@ -336,15 +330,18 @@ module support_core #(
   assign points_o        = points;
   assign cnt_clear_o     = start_i && cfg_ok;
   assign cycle_inc_o     = state_q == S_RUN;
-  assign in_stall_inc_o  = state_q == S_RUN && px_from_in && !(pix_valid && !drop_q);
+  assign in_stall_inc_o  = state_q == S_RUN && need_px && !pix_valid;
   assign out_stall_inc_o = state_q == S_RUN && m_axis_sup_tvalid && !m_axis_sup_tready;
 
 `ifndef SYNTHESIS
   a_in_rows : assert property (@(posedge clk_i) disable iff (!rst_ni)
     state_q == S_RUN |-> in_rows_q == (hy_q <= f_hlast));
-  a_pix_never_lost : assert property (@(posedge clk_i) disable iff (!rst_ni)
-    pix_pop |-> pix_valid || !px_from_in || drop_q);
   a_out_accepts : assert property (@(posedge clk_i) disable iff (!rst_ni)
     rec_valid |-> out_ready);
+  // Depth is the pipeline's length: the first position after reset (the
+  // first frame's head at (0, 0), centre (W - Rs, -Rs - 1)) reaches the
+  // packer exactly when the gate opens.
+  a_warm_depth : assert property (@(posedge clk_i) disable iff (!rst_ni)
+    $rose(warm) |-> k_live && k_x == f_w_rs && k_y == YW'(YOff - Rs - 1));
 `endif
 endmodule

@@ -62,8 +62,8 @@ module support_matcher #(
   localparam int unsigned U1    = U0 + Lanes * CW;        // + costs
   localparam int unsigned U2    = I1 + 1 + CW + IdxWidth; // info, ok, valid1, m1, d1
   // Latencies from the costs to the left result, for its delay to lr_check
-  localparam int unsigned TreeLat = ($clog2(Lanes) + 1) / 2;               // min_tree, 2 levels per stage
-  localparam int unsigned M2Lat   = 1 + $clog2(NB + 2 * Block);            // second_min, 1 level per stage
+  localparam int unsigned TreeLat = elas_latency_pkg::min_tree_latency(Lanes, 2);        // 2 levels per stage
+  localparam int unsigned M2Lat   = elas_latency_pkg::second_min_latency(Lanes, Block, 1); // 1 level per stage
   localparam int unsigned Gap     = TreeLat + M2Lat + 2;                   // costs -> left result
   localparam int unsigned DW      = IdxWidth;                              // = lr_check's $clog2(NumDisp)
   localparam int unsigned DlDelay = NumDisp - Gap;                         // delay_ram offset
@@ -173,6 +173,11 @@ module support_matcher #(
     .clk_i, .en_i, .lr_en_i, .lr_thresh_i, .cost_i(lr_cost),
     .dl_valid_i(dl_r[DW+InfoWidth]), .dl_i(dl_r[InfoWidth +: DW]), .user_i(dl_r[InfoWidth-1:0]),
     .ok_o(lr_ok), .disp_o(lr_d), .user_o(info_o));
+
+`ifndef SYNTHESIS
+  latency_check #(.Width(InfoWidth), .Latency(elas_latency_pkg::support_matcher_latency(NumDisp, Bits))) u_latency (
+    .clk_i, .en_i, .in_i(info_i), .out_i(info_o));
+`endif
 
   assign s_valid_o = lr_ok;
   assign s_d_o     = 8'(lr_d);

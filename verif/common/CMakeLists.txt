@@ -1,13 +1,19 @@
 # Reusable RTL blocks (rtl/common) against their reference stages, and the
 # BFMs (header-only, target elas_verif_common) used by every bench.
-add_executable(elas_verif_common_tests test_common_blocks.cpp test_lr_check.cpp)
+add_executable(elas_verif_common_tests test_common_blocks.cpp test_lr_check.cpp test_frame_guard.cpp)
 target_link_libraries(elas_verif_common_tests PRIVATE elas_verif_common elas_catch_main)
 # Warnings for our sources only; verilated C++ keeps its own flags.
-set_source_files_properties(test_common_blocks.cpp test_lr_check.cpp PROPERTIES COMPILE_OPTIONS "${ELAS_WARNINGS}")
+set_source_files_properties(test_common_blocks.cpp test_lr_check.cpp test_frame_guard.cpp PROPERTIES COMPILE_OPTIONS "${ELAS_WARNINGS}")
 
 set(C ${ELAS_RTL_DIR}/common)
 elas_verilate(elas_verif_common_tests TOP axis_skid_buffer PREFIX Vskid
   SOURCES ${C}/axis_skid_buffer.sv ARGS -GDataWidth=33)
+elas_verilate(elas_verif_common_tests TOP axis_frame_guard PREFIX Vframe_guard
+  SOURCES ${C}/axis_skid_buffer.sv ${C}/axis_frame_guard.sv ARGS -GDataWidth=16)
+elas_verilate(elas_verif_common_tests TOP axis_frame_guard PREFIX Vframe_guard_direct
+  SOURCES ${C}/axis_skid_buffer.sv ${C}/axis_frame_guard.sv ARGS -GDataWidth=16 -GSkid=1'b0)
+elas_verilate(elas_verif_common_tests TOP warmup_gate PREFIX Vwarmup5
+  SOURCES ${C}/warmup_gate.sv ARGS -GSteps=5)
 elas_verilate(elas_verif_common_tests TOP stereo_census PREFIX Vstereo_census9
   SOURCES ${C}/line_buffer.sv ${C}/window_regs.sv ${C}/census.sv ${C}/stereo_census.sv ARGS -GWindow=9 -GDepth=64)
 elas_verilate(elas_verif_common_tests TOP stereo_census PREFIX Vstereo_census5

@@ -38,7 +38,7 @@ target_link_libraries(elas_dense_block_tests PRIVATE elas_verif_common elas_catc
 target_include_directories(elas_dense_block_tests SYSTEM PRIVATE ${VERILATOR_ROOT}/include ${VERILATOR_ROOT}/include/vltstd)
 set_source_files_properties(test_dense_blocks.cpp PROPERTIES COMPILE_OPTIONS "${ELAS_WARNINGS}")
 elas_verilate(elas_dense_block_tests TOP dense_grid_buffer PREFIX Vdense_grid_buffer
-  SOURCES ${D}/dense_grid_buffer.sv ARGS -GNumDisp=100 -GMaxGridCols=16)
+  SOURCES ${C}/axis_skid_buffer.sv ${C}/axis_frame_guard.sv ${D}/dense_grid_buffer.sv ARGS -GNumDisp=100 -GMaxGridCols=16)
 elas_verilate(elas_dense_block_tests TOP dense_subpixel PREFIX Vdense_subpixel
   SOURCES ${D}/dense_subpixel.sv ARGS -GNumDisp=32 -GCostDelay=5)
 elas_verilate(elas_dense_block_tests TOP median3x3 PREFIX Vmedian3x3
