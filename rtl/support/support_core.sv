@@ -339,9 +339,15 @@ module support_core #(
   a_out_accepts : assert property (@(posedge clk_i) disable iff (!rst_ni)
     rec_valid |-> out_ready);
   // Depth is the pipeline's length: the first position after reset (the
-  // first frame's head at (0, 0), centre (W - Rs, -Rs - 1)) reaches the
+  // first frame's head at (0, 0), census centre (W - Rs, -Rs - 1), whose
+  // consistency window centre is Q columns and Q rows earlier) reaches the
   // packer exactly when the gate opens.
+  logic warm_seen_q;
+  always_ff @(posedge clk_i) begin
+    if (!rst_ni) warm_seen_q <= 1'b0;
+    else warm_seen_q <= warm;
+  end
   a_warm_depth : assert property (@(posedge clk_i) disable iff (!rst_ni)
-    $rose(warm) |-> k_live && k_x == f_w_rs && k_y == YW'(YOff - Rs - 1));
+    warm && !warm_seen_q |-> k_live && k_x == f_w_rs - XW'(Q) && k_y == YW'(YOff - Rs - 1 - Q));
 `endif
 endmodule

@@ -234,8 +234,8 @@ SimPlatform::SimPlatform(SimConfig cfg) : cfg_(cfg), mem_(cfg.memory_base, cfg.m
     groups_.push_back(std::move(dg));
     pairs_.push_back(std::move(pair));
   }
-  // Power-on reset of every core (synchronous, active low), then their
-  // pipeline purge.
+  // Power-on reset of every core (synchronous, active low), then some idle
+  // cycles (the cores are idle right after reset).
   for (auto& g : groups_) {
     g->set_reset(true);
     g->wake(cycle_, kHoldCycles);

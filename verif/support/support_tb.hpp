@@ -48,7 +48,7 @@ class SupportBench {
     num_disp_ = static_cast<int>(read(elas::regmap::REG_NUM_DISP));
   }
 
-  // Reset; the core is BUSY while it purges its pipeline, then idle.
+  // Reset; the core is idle right after it (no purge: warmup_gate).
   void reset() {
     snk_.set_in_reset(true);
     sim_.reset();

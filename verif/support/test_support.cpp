@@ -474,7 +474,8 @@ TEST_CASE("support D=128: real images (Middlebury tsukuba, cones)", "[support][r
 
 TEST_CASE("support: the first frame after reset is exact with random power-up state", "[support][reset]") {
   // Random initial values in every un-reset flop and RAM (--x-initial
-  // unique with randReset 2): the purge after reset must clear them all.
+  // unique with randReset 2): the warm-up gate must mask every stale
+  // position (a_warm_depth checks that it opens exactly at the depth).
   Verilated::randReset(2);
   for (int seed = 1; seed <= 3; ++seed) {
     Verilated::randSeed(seed);

@@ -19,8 +19,9 @@ namespace {
 
 constexpr std::uint32_t kStatusEvents = r::STATUS_W1C_MASK;  // DONE and every ERR_*
 constexpr std::uint32_t kStatusErrors = r::STATUS_W1C_MASK & ~r::STATUS_DONE;
-// Polls of a core's BUSY after a soft reset (its pipeline purge takes ~64
-// cycles) and of an MM2S channel that must already have finished.
+// Polls of a core's BUSY after a soft reset (a core is idle right after it;
+// the bound catches one that is not) and of an MM2S channel that must
+// already have finished.
 constexpr int kBusyPolls = 10000;
 constexpr int kMm2sPolls = 1000;
 constexpr std::size_t kBufferAlign = 4096;
