@@ -32,6 +32,8 @@
 //                       transfer only);
 //             err_short_o / err_long_o — one-cycle pulses on the transfer.
 // Latency:    0 from the skid buffer's (or the raw stream's) head beat.
+`include "elas_assert.svh"
+
 module axis_frame_guard #(
   parameter int unsigned DataWidth = 32,
   parameter bit          Skid      = 1'b1
@@ -99,11 +101,8 @@ module axis_frame_guard #(
   end
   assign open_q = open_cnt_q != 2'd0;
 
-`ifndef SYNTHESIS
-  a_open_range : assert property (@(posedge clk_i) disable iff (!rst_ni) open_cnt_q <= 2'd2);
-  a_open_not_wrapped : assert property (@(posedge clk_i) disable iff (!rst_ni)
-    !(open_cnt_q == 2'd2 && start_i));
-  a_zero_when_short : assert property (@(posedge clk_i) disable iff (!rst_ni)
-    short_q && !start_i |-> !h_valid);   // a short frame's TLAST closed the input
-`endif
+  `ELAS_ASSERT(a_open_range, open_cnt_q <= 2'd2)
+  `ELAS_ASSERT_NEVER(a_open_not_wrapped, open_cnt_q == 2'd2 && start_i)
+  // A short frame's TLAST closed the input.
+  `ELAS_ASSERT(a_zero_when_short, short_q && !start_i |-> !h_valid)
 endmodule

@@ -10,6 +10,8 @@
 // centre) and for the left results that meet lr_check's finished right
 // results (dense and support cores).
 // No reset (pure datapath; the first Depth outputs after reset are stale).
+`include "elas_assert.svh"
+
 module delay_ram #(
   parameter int unsigned Width     = 9,
   parameter int unsigned Depth     = 8192,
@@ -34,4 +36,7 @@ module delay_ram #(
   end
 
   assign data_o = rd_q;
+
+  // The ring wraps through AddrWidth bits: Depth must be 2^AddrWidth.
+  `ELAS_ASSERT_INIT(a_depth_pow2, Depth == (1 << AddrWidth))
 endmodule

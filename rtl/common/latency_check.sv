@@ -7,6 +7,8 @@
 //
 // Parameters: Width (side band bits), Latency (>= 1, enabled cycles).
 // Ports:      en_i — the block's enable; in_i / out_i — its side band.
+`include "elas_assert.svh"
+
 module latency_check #(
   parameter int unsigned Width   = 1,
   parameter int unsigned Latency = 1
@@ -29,7 +31,7 @@ module latency_check #(
   end
   logic [Width-1:0] want;
   assign want = g_pipe[Latency-1].q;
-  a_latency : assert property (@(posedge clk_i) steps_q >= Latency |-> out_i == want);
+  `ELAS_ASSERT(a_latency, steps_q >= Latency |-> out_i == want, clk_i, 1'b1)
 `else
   logic unused;
   assign unused = ^{clk_i, en_i, in_i, out_i};

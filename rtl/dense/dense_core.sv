@@ -22,6 +22,8 @@
 //
 // start_i with a configuration outside SPEC §10 pulses err_config_o and
 // does not start. Error pulses: err_short/long (pixel), err_short/long_grid.
+`include "elas_assert.svh"
+
 module dense_core #(
   parameter int unsigned MaxWidth       = 2048,
   parameter int unsigned MaxHeight      = 2047,
@@ -493,13 +495,7 @@ module dense_core #(
   event_counter #(.Width(CntWidth)) u_points (
     .clk_i, .rst_ni, .clear_i(go), .inc_i(push && out_word != 16'hFFFF), .count_o(points_o));
 
-`ifndef SYNTHESIS
-  a_out_valid_held : assert property (@(posedge clk_i) disable iff (!rst_ni)
-    m_axis_disp_tvalid && !m_axis_disp_tready |=> m_axis_disp_tvalid);
-  a_out_stable : assert property (@(posedge clk_i) disable iff (!rst_ni)
-    m_axis_disp_tvalid && !m_axis_disp_tready |=> $stable({m_axis_disp_tlast, m_axis_disp_tdata}));
-  a_rows_ahead : assert property (@(posedge clk_i) disable iff (!rst_ni)
-    emit0 |-> RowWidth'(rows_loaded - gy_q) <= RowWidth'(2));
-  a_push_room : assert property (@(posedge clk_i) disable iff (!rst_ni) push |-> out_ok);
-`endif
+  // (The output's AXI4-Stream rules: the skid buffer and elas_dense.)
+  `ELAS_ASSERT(a_rows_ahead, emit0 |-> RowWidth'(rows_loaded - gy_q) <= RowWidth'(2))
+  `ELAS_ASSERT(a_push_room, push |-> out_ok)
 endmodule

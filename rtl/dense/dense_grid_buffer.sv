@@ -20,6 +20,8 @@
 //             rows_loaded_o — cell rows completely written this frame;
 //             rd_en_i/rd_bank_i/rd_col_i — read of one cell, mask_o
 //                       registered (valid the enabled cycle after).
+`include "elas_assert.svh"
+
 module dense_grid_buffer #(
   parameter int unsigned NumDisp     = 128,
   parameter int unsigned MaxGridCols = 512,
@@ -142,10 +144,7 @@ module dense_grid_buffer #(
 
   assign mask_o = rd_q;
 
-`ifndef SYNTHESIS
   // The writer never overruns the bank the reader may still use.
-  a_no_overrun : assert property (@(posedge clk_i) disable iff (!rst_ni)
-    take |-> (RowWidth+1)'(row_q) <= (RowWidth+1)'(read_row_i) + (RowWidth+1)'(1));
-  a_limit : assert property (@(posedge clk_i) disable iff (!rst_ni) row_q <= limit_q);
-`endif
+  `ELAS_ASSERT(a_no_overrun, take |-> (RowWidth+1)'(row_q) <= (RowWidth+1)'(read_row_i) + (RowWidth+1)'(1))
+  `ELAS_ASSERT(a_limit, row_q <= limit_q)
 endmodule

@@ -24,6 +24,8 @@
 // Parameters: MaxWidth (power of two), MaxHeight, NumDisp (D, 16..256),
 //             SupportWindow (odd, 5..13), InconWin (q >= 1),
 //             RedunDistMax (>= 1); checked by elas_support.
+`include "elas_assert.svh"
+
 module support_core #(
   parameter int unsigned MaxWidth      = 2048,
   parameter int unsigned MaxHeight     = 2047,
@@ -334,10 +336,8 @@ module support_core #(
   assign out_stall_inc_o = state_q == S_RUN && m_axis_sup_tvalid && !m_axis_sup_tready;
 
 `ifndef SYNTHESIS
-  a_in_rows : assert property (@(posedge clk_i) disable iff (!rst_ni)
-    state_q == S_RUN |-> in_rows_q == (hy_q <= f_hlast));
-  a_out_accepts : assert property (@(posedge clk_i) disable iff (!rst_ni)
-    rec_valid |-> out_ready);
+  `ELAS_ASSERT(a_in_rows, state_q == S_RUN |-> in_rows_q == (hy_q <= f_hlast))
+  `ELAS_ASSERT(a_out_accepts, rec_valid |-> out_ready)
   // Depth is the pipeline's length: the first position after reset (the
   // first frame's head at (0, 0), census centre (W - Rs, -Rs - 1), whose
   // consistency window centre is Q columns and Q rows earlier) reaches the
@@ -347,7 +347,7 @@ module support_core #(
     if (!rst_ni) warm_seen_q <= 1'b0;
     else warm_seen_q <= warm;
   end
-  a_warm_depth : assert property (@(posedge clk_i) disable iff (!rst_ni)
-    warm && !warm_seen_q |-> k_live && k_x == f_w_rs - XW'(Q) && k_y == YW'(YOff - Rs - 1 - Q));
+  `ELAS_ASSERT(a_warm_depth, warm && !warm_seen_q |-> k_live && k_x == f_w_rs - XW'(Q) &&
+               k_y == YW'(YOff - Rs - 1 - Q))
 `endif
 endmodule

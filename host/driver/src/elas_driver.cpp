@@ -518,15 +518,16 @@ void ElasDriver::soft_reset(RegisterWindow& core) {
 }
 
 void ElasDriver::recover() {
-  // DMAs first: a core takes beats into its input skid buffer as soon as it
-  // leaves reset, so an MM2S channel still running would leave stale pixels
-  // there for the next frame. Once the DMAs are quiet, the cores' soft reset
-  // clears whatever they held.
+  // Cores first: a core in a frame keeps the AXI4-Stream rule that a beat,
+  // once offered, stays until taken, and a DMA reset withdraws its beat (its
+  // TVALID is low in reset); after CTRL.SOFT_RESET the cores are idle and
+  // take no beat outside a frame (axis_frame_guard), so the DMA resets that
+  // follow withdraw only beats nobody uses, and no stale pixel is left.
+  soft_reset(support_);
+  soft_reset(dense_);
   dma_support_.reset();
   dma_dense_.reset();
   dma_grid_.reset();
-  soft_reset(support_);
-  soft_reset(dense_);
   for (RegisterWindow* c : {&support_, &dense_}) c->write32(r::REG_STATUS, kStatusEvents);
 }
 
