@@ -17,19 +17,22 @@ module latency_check #(
   input  logic [Width-1:0] out_i
 );
 `ifndef SYNTHESIS
-  int unsigned steps_q = 0;   // enabled cycles since time 0 (the block has no reset)
-  always_ff @(posedge clk_i) begin
-    if (en_i && steps_q < Latency) steps_q <= steps_q + 1;
-  end
-  for (genvar k = 0; k < Latency; k++) begin : g_pipe
-    logic [Width-1:0] q;
+  // Latency 0 (a block whose own check rejects its parameters) checks nothing.
+  if (Latency > 0) begin : g_check
+    int unsigned steps_q = 0;   // enabled cycles since time 0 (the block has no reset)
     always_ff @(posedge clk_i) begin
-      if (en_i) q <= (k == 0) ? in_i : g_pipe[(k == 0) ? 0 : k - 1].q;
+      if (en_i && steps_q < Latency) steps_q <= steps_q + 1;
     end
+    for (genvar k = 0; k < Latency; k++) begin : g_pipe
+      logic [Width-1:0] q;
+      always_ff @(posedge clk_i) begin
+        if (en_i) q <= (k == 0) ? in_i : g_pipe[(k == 0) ? 0 : k - 1].q;
+      end
+    end
+    logic [Width-1:0] want;
+    assign want = g_pipe[Latency-1].q;
+    a_latency : assert property (@(posedge clk_i) steps_q >= Latency |-> out_i == want);
   end
-  logic [Width-1:0] want;
-  assign want = g_pipe[Latency-1].q;
-  a_latency : assert property (@(posedge clk_i) steps_q >= Latency |-> out_i == want);
 `else
   logic unused;
   assign unused = ^{clk_i, en_i, in_i, out_i};
