@@ -43,8 +43,8 @@ test-long: deps verilate
 # tests of SAN_VERIF (verif/ subdirectories). The default is the rtl/common
 # blocks; SAN_VERIF="common;support;dense" adds the cores.
 # `make sanitize-host` is the subset CI runs after `make test`: the host
-# core library, the driver and their tests (no OpenCV tools, no verilated
-# models; README.md, Testing, has its time).
+# core library, the driver and elas_host_tests (their unit and property
+# tests; no OpenCV tools, no verilated models; README.md, Testing).
 SAN_BUILD ?= build-sanitize
 SAN_VERIF ?= common
 SAN_ENV = ASAN_OPTIONS=detect_leaks=1:abort_on_error=1 UBSAN_OPTIONS=print_stacktrace=1
@@ -58,8 +58,8 @@ sanitize: deps
 sanitize-host: deps
 	cmake -S . -B build-sanitize-host $(CMAKE_GEN) -DCMAKE_BUILD_TYPE=RelWithDebInfo -DELAS_SANITIZE=ON \
 	  -DELAS_BUILD_TOOLS=OFF -DELAS_BUILD_VERIF=OFF
-	cmake --build build-sanitize-host -j $(JOBS)
-	cd build-sanitize-host && $(SAN_ENV) ctest --output-on-failure -j $(JOBS) -LE long
+	cmake --build build-sanitize-host --target elas_host_tests -j $(JOBS)
+	$(SAN_ENV) build-sanitize-host/bin/elas_host_tests
 
 # Only the tool: the verilated models are not needed for the demo.
 demo: deps configure

@@ -68,10 +68,12 @@ endforeach()
 
 # The RTL's vendor-primitive branches (what synthesis builds) against the
 # behavioural models simulated above: SAT proofs with Yosys's cell models.
-# The whole set runs in `make test`: the 80-bit popcount_array proof (the
-# support core's census width, ~6 min of CPU) as a test of its own with a
-# high COST so that ctest starts it first, beside the others. A missing
-# yosys fails under CI=true and skips elsewhere (need-tools.sh).
+# `make test` runs every proof but the 80-bit popcount_array one (the
+# support core's census width, ~6.5 min of one core), which is labelled
+# `long` (`make test-long`, `make check-primitives`): with it, `make test`
+# and the sanitizer subset took 28 of CI's 30 minutes on a fresh clone
+# (measured 2026-12-21), without it they fit with room. A missing yosys
+# fails under CI=true and skips elsewhere (need-tools.sh).
 if(NOT CMAKE_CROSSCOMPILING)
   add_test(NAME rtl.primitives_equiv
            COMMAND bash ${CMAKE_SOURCE_DIR}/scripts/tests/need-tools.sh yosys --
@@ -82,7 +84,7 @@ if(NOT CMAKE_CROSSCOMPILING)
   set_tests_properties(rtl.primitives_equiv rtl.primitives_equiv_80bit PROPERTIES SKIP_RETURN_CODE 77)
   # ~6 min of CPU; 25 min (ctest's default timeout) of wall were not enough
   # on this machine at load 18.
-  set_tests_properties(rtl.primitives_equiv_80bit PROPERTIES COST 10000 TIMEOUT 5400)
+  set_tests_properties(rtl.primitives_equiv_80bit PROPERTIES COST 10000 TIMEOUT 5400 LABELS long)
 endif()
 
 if(NOT CMAKE_CROSSCOMPILING)
