@@ -13,12 +13,19 @@
 # list Verilator and scripts/lint.sh read.
 # SYNTH_CHPARAM="-set Name Value ..." overrides parameters of the synthesized
 # top (scripts/hw/resource-table.sh uses it for its window sweep).
+# The JSON also names the commit measured ("commit": short hash, with a "+"
+# when rtl/ or this script differ from it), so a table of estimates made at
+# different times says which RTL each row is.
 # Usage: scripts/synth-estimate.sh [outdir] [top...]   (default: all tops)
 set -euo pipefail
 root=$(cd "$(dirname "$0")/.." && pwd)
 out=${1:-$root/build/synth}
 shift || true
 mkdir -p "$out"
+commit=$(git -C "$root" rev-parse --short=7 HEAD 2>/dev/null || echo unknown)
+if [[ $commit != unknown && -n $(git -C "$root" status --porcelain -- rtl scripts/synth-estimate.sh) ]]; then
+  commit="$commit+"
+fi
 
 # top  directory of its source list rtl/<dir>/<top>.f  [chparam overrides]
 TOPS=(
@@ -56,9 +63,9 @@ for entry in "${TOPS[@]}"; do
     delete t:FD* t:RAMB* t:SRL* t:RAM* t:DSP48E1;
     tee -o $out/$top.ltp ltp -noff" >/dev/null
   secs=$(( $(date +%s) - start ))
-  python3 - "$out" "$top" "$secs" <<'PY'
+  python3 - "$out" "$top" "$secs" "$commit" <<'PY'
 import json, re, sys
-out, top, secs = sys.argv[1], sys.argv[2], int(sys.argv[3])
+out, top, secs, commit = sys.argv[1], sys.argv[2], int(sys.argv[3]), sys.argv[4]
 stat = open(f"{out}/{top}.stat").read()
 cells = {m.group(1): int(m.group(2)) for m in re.finditer(r"^\s+(\S+)\s+(\d+)\s*$", stat, re.M)}
 lut = sum(v for k, v in cells.items() if re.fullmatch(r"LUT[1-6]", k))
@@ -73,7 +80,7 @@ depth = int(m[-1]) if m else -1
 res = {"top": top, "lut": lut, "ff": ff, "ramb18": ramb18, "ramb36": ramb36, "dsp": dsp,
        "lut_pct": round(100.0 * lut / 218600, 2), "ff_pct": round(100.0 * ff / 437200, 2),
        "bram_pct": round(100.0 * (ramb36 + ramb18 / 2) / 545, 2), "depth": depth,
-       "lutram": lutram, "srl": srl, "yosys_seconds": secs}
+       "lutram": lutram, "srl": srl, "yosys_seconds": secs, "commit": commit}
 json.dump(res, open(f"{out}/{top}.json", "w"), indent=2)
 print(json.dumps(res))
 PY

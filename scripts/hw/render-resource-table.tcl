@@ -6,6 +6,9 @@
 #   another NumDisp or elas_dense LutLanes) reads
 #   DIR/<core>_w<window>_d<D2>_l<lanes>/elas_<core>.json
 #   (scripts/synth-estimate.sh). The builds below are summed from these.
+#   A config without an estimate in DIR keeps its row of the previous DOC
+#   as it is (each row names the commit it measured), so one row can be
+#   re-measured without the others; a config with neither is an error.
 source [file join [file dirname [info script]] .. tests json.tcl]
 
 lassign $argv dir doc d
@@ -20,9 +23,11 @@ set lines [list \
   "RAMB36, 900 DSP48E1); BRAM = RAMB36 + RAMB18 / 2; depth = LUT/CARRY4/MUXF" \
   "levels of the longest register-to-register path. The shipped" \
   "configuration (Ws 9, Wd 5) is in bold. docs/hardware.md explains how these" \
-  "compare with Vivado's reports and with the paper's Table I." "" \
-  "| core | window | census bits | LUT | LUT % | FF | BRAM | DSP | DSP % | LUTRAM | SRL | depth | Yosys s |" \
-  "|---|---|---|---|---|---|---|---|---|---|---|---|---|"]
+  "compare with Vivado's reports and with the paper's Table I. Each row names" \
+  "the commit it measured (\"+\": rtl/ changed since); a row re-measured alone" \
+  "(`RESOURCE_TABLE_ONLY`) leaves the others as they were." "" \
+  "| core | window | census bits | LUT | LUT % | FF | BRAM | DSP | DSP % | LUTRAM | SRL | depth | Yosys s | commit |" \
+  "|---|---|---|---|---|---|---|---|---|---|---|---|---|---|"]
 set build_lines {}
 
 proc thousands {n} {
@@ -33,25 +38,59 @@ proc thousands {n} {
 }
 proc fmt_g {x} { return [expr {$x == int($x) ? int($x) : $x}] }
 
-# key (core:window or core:window:D:lanes) -> estimate
+# The rows of the previous table by key (core:window, core:window:D:lanes):
+# {line cells}, cells without the bold markers and thousands separators.
+set old_rows {}
+if {[file isfile $doc]} {
+  set f [open $doc]
+  set text [read $f]
+  close $f
+  foreach line [split $text \n] {
+    if {![string match "| *" $line]} continue
+    set cells {}
+    foreach c [lrange [split $line |] 1 end-1] { lappend cells [string map {** "" , ""} [string trim $c]] }
+    if {![regexp {^elas_(support|dense)$} [lindex $cells 0] -> core]} continue
+    if {![regexp {^(\d+)x\d+$} [lindex $cells 1] -> w]} continue
+    switch [llength $cells] {
+      14 { dict set old_rows $core:$w [list $line $cells] }
+      13 { dict set old_rows $core:$w:[lindex $cells 2]:[lindex $cells 3] [list $line $cells] }
+    }
+  }
+}
+
+# key (core:window or core:window:D:lanes) -> estimate (lut, dsp at least)
 set est {}
 set pair {}
 foreach c $configs {
   lassign [split $c :] core w d2 lanes
   set sub [expr {$d2 eq "" ? "${core}_w$w" : "${core}_w${w}_d${d2}_l$lanes"}]
   set path [file join $dir $sub elas_$core.json]
-  if {![file isfile $path]} { puts stderr "resource-table: $path missing (run without --table-only first)"; exit 1 }
+  if {![file isfile $path]} {
+    if {![dict exists $old_rows $c]} {
+      puts stderr "resource-table: $path missing and no row for it in $doc (run without --table-only first)"
+      exit 1
+    }
+    lassign [dict get $old_rows $c] line cells
+    set at [expr {$d2 eq "" ? 3 : 4}]
+    set r [dict create lut [lindex $cells $at] dsp [lindex $cells [expr {$at + 4}]]]
+    dict set est $c $r
+    if {$d2 ne ""} { lappend build_lines $line; continue }
+    if {$w == [dict get $default $core]} { dict set pair $core $r }
+    lappend lines $line
+    continue
+  }
   set r [json::read_file $path]
   dict set est $c $r
+  set commit [expr {[dict exists $r commit] ? [dict get $r commit] : "-"}]
   set bram [fmt_g [expr {[dict get $r ramb36] + [dict get $r ramb18] / 2.0}]]
   set lut [list [thousands [dict get $r lut]] [format %.2f [expr {100.0 * [dict get $r lut] / 218600}]] \
     [thousands [dict get $r ff]] $bram [dict get $r dsp] [format %.1f [expr {100.0 * [dict get $r dsp] / 900}]]]
   if {$d2 ne ""} {
-    lappend build_lines "| [join [concat [list elas_$core ${w}x$w $d2 $lanes] $lut [list [dict get $r depth] [dict get $r yosys_seconds]]] { | }] |"
+    lappend build_lines "| [join [concat [list elas_$core ${w}x$w $d2 $lanes] $lut [list [dict get $r depth] [dict get $r yosys_seconds] $commit]] { | }] |"
     continue
   }
   set cells [concat [list elas_$core ${w}x$w [expr {$w * $w - 1}]] $lut \
-    [list [dict get $r lutram] [dict get $r srl] [dict get $r depth] [dict get $r yosys_seconds]]]
+    [list [dict get $r lutram] [dict get $r srl] [dict get $r depth] [dict get $r yosys_seconds] $commit]]
   if {$w == [dict get $default $core]} {
     set bold {}
     foreach x $cells { lappend bold "**$x**" }
@@ -72,8 +111,8 @@ if {[llength $build_lines]} {
     "LutLanes (elas_dense): Hamming lanes whose first adder level is in LUT full adders" \
     "instead of DSP slices (rtl/common/popcount_split.sv); the Vivado flow's" \
     "`-dense_lut_lanes auto` picks 0 when the all-DSP build fits, else 3/4 of D." "" \
-    "| core | window | D | LutLanes | LUT | LUT % | FF | BRAM | DSP | DSP % | depth | Yosys s |" \
-    "|---|---|---|---|---|---|---|---|---|---|---|---|"
+    "| core | window | D | LutLanes | LUT | LUT % | FF | BRAM | DSP | DSP % | depth | Yosys s | commit |" \
+    "|---|---|---|---|---|---|---|---|---|---|---|---|---|"
   set lines [concat $lines $build_lines]
 }
 # name, pairs, support estimate, dense estimate; listed when both are there.

@@ -12,7 +12,8 @@
 # Yosys: it runs serially under nice, and is not part of `make test`.
 # Usage: scripts/hw/resource-table.sh [outdir]   (default build/resource-table)
 #        RESOURCE_TABLE_ONLY="dense 5 128 96" scripts/hw/resource-table.sh ...
-#          (one row, then the table from whatever estimates are in outdir)
+#          (one row, then the table: rows without an estimate in outdir
+#          keep their line of the previous table, commit column included)
 #        scripts/hw/resource-table.sh --table-only [outdir]   (re-render only)
 set -euo pipefail
 root=$(cd "$(dirname "$0")/../.." && pwd)
