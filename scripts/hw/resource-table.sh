@@ -8,7 +8,7 @@
 # scripts/synth-estimate.sh (its wrapper top, synth_xilinx, stat, depth);
 # rendered by render-resource-table.tcl.
 # Writes <outdir>/<core>_w<W>/<core>.json and the table
-# docs/hardware-resources.md. Each support run takes minutes and GBs of
+# docs/hardware-resources.md. Each support run takes 10-20 minutes and GBs of
 # Yosys: it runs serially under nice, and is not part of `make test`.
 # Usage: scripts/hw/resource-table.sh [outdir]   (default build/resource-table)
 #        RESOURCE_TABLE_ONLY="dense 5 128 96" scripts/hw/resource-table.sh ...
