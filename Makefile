@@ -40,13 +40,13 @@ test-long: deps verilate
 
 # ASan + UBSan (-fno-sanitize-recover: a finding fails its test) in its own
 # build directory: the host library, the CLI, their tests and the verilated
-# tests of SAN_VERIF (verif/ subdirectories). The default is the rtl/common
-# blocks; SAN_VERIF="common;support;dense" adds the cores.
+# tests of SAN_VERIF (verif/ subdirectories; the default is every test
+# binary, SAN_VERIF=common the rtl/common blocks alone).
 # `make sanitize-host` is the subset CI runs after `make test`: the host
 # core library, the driver and elas_host_tests (their unit and property
 # tests; no OpenCV tools, no verilated models; README.md, Testing).
 SAN_BUILD ?= build-sanitize
-SAN_VERIF ?= common
+SAN_VERIF ?= common;support;dense;soc
 SAN_ENV = ASAN_OPTIONS=detect_leaks=1:abort_on_error=1 UBSAN_OPTIONS=print_stacktrace=1
 sanitize: deps
 	cmake -S . -B $(SAN_BUILD) $(CMAKE_GEN) -DCMAKE_BUILD_TYPE=RelWithDebInfo -DELAS_SANITIZE=ON \

@@ -18,6 +18,7 @@
 #include "elas/delaunay.hpp"
 #include "elas/pipeline.hpp"
 #include "elas/synth_scene.hpp"
+#include "power_up.hpp"
 #ifdef ELAS_DENSE_REAL_IMAGES
 #include "image_io.hpp"
 #endif
@@ -386,9 +387,9 @@ TEST_CASE("elas_dense: the first frame after reset is exact at narrow widths, wi
   // Random initial values in every un-reset flop and RAM (Verilator's
   // --x-initial unique with randReset 2): stale pipeline contents must
   // never reach the output, and no real pixel may be masked.
-  Verilated::randReset(2);
+  elas::verif::RandomPowerUp power_up;
   for (int seed = 1; seed <= 3; ++seed) {
-    Verilated::randSeed(seed);
+    power_up.seed(seed);
     for (int w : {5, 7, 12, 24, 40, 64, 70}) {
       INFO("seed " << seed << ", width " << w);
       {
@@ -403,7 +404,6 @@ TEST_CASE("elas_dense: the first frame after reset is exact at narrow widths, wi
       }
     }
   }
-  Verilated::randReset(0);
 }
 
 // ---- D = 256: the largest NumDisp (SPEC §10), as it fits one pair on the

@@ -17,6 +17,7 @@
 #include "Vsupport256.h"
 #include "Vsupport64.h"
 #include "elas/synth_scene.hpp"
+#include "power_up.hpp"
 #include "support_tb.hpp"
 
 using namespace elas::verif;
@@ -467,16 +468,15 @@ TEST_CASE("support: the first frame after reset is exact with random power-up st
   // Random initial values in every un-reset flop and RAM (--x-initial
   // unique with randReset 2): the warm-up gate must mask every stale
   // position (a_warm_depth checks that it opens exactly at the depth).
-  Verilated::randReset(2);
+  elas::verif::RandomPowerUp power_up;
   for (int seed = 1; seed <= 3; ++seed) {
-    Verilated::randSeed(seed);
+    power_up.seed(seed);
     for (const auto& [w, h] : std::vector<std::pair<int, int>>{{9, 9}, {16, 12}, {40, 20}}) {
       INFO("seed " << seed << ", " << w << "x" << h);
       SupportBench<Vsupport64> tb(static_cast<std::uint64_t>(seed));
       check_frame(tb, synth_frame(w, h, static_cast<std::uint32_t>(seed * 100 + w)), params_for(64), kSynth64);
     }
   }
-  Verilated::randReset(0);
 }
 
 // ---- D = 256: the largest NumDisp (SPEC §10), MaxWidth 2048.
