@@ -111,7 +111,7 @@ test-hw: deps configure
 	cd $(BUILD) && ctest -L hw --output-on-failure -j $(JOBS)
 
 # Yosys estimates over the census windows into docs/hardware-resources.md
-# (ten Yosys runs, serially: about 2.5 hours of one core here; not part of
+# (ten Yosys runs, serially: about 1.5 hours of one core here; not part of
 # make test; RESOURCE_TABLE_ONLY="core window [D lanes]" runs one row).
 resource-table:
 	@scripts/hw/resource-table.sh $(BUILD)/resource-table
