@@ -39,12 +39,14 @@ test-long: deps verilate
 	cd $(BUILD) && ctest --output-on-failure -j $(JOBS) -L long
 
 # ASan + UBSan (-fno-sanitize-recover: a finding fails its test) in its own
-# build directory: the host library, the CLI, their tests and the verilated
-# tests of SAN_VERIF (verif/ subdirectories; the default is every test
-# binary, SAN_VERIF=common the rtl/common blocks alone).
-# `make sanitize-host` is the subset CI runs after `make test`: the host
-# core library, the driver and elas_host_tests (their unit and property
-# tests; no OpenCV tools, no verilated models; README.md, Testing).
+# build directory: the host library, the driver, the CLI, their tests and
+# the verilated tests of SAN_VERIF (verif/ subdirectories; the default is
+# every test binary, SAN_VERIF=common the rtl/common blocks alone).
+# .ci/run runs `make sanitize SAN_VERIF=soc SAN_BUILD=build-sanitize-ci`
+# after `make test`: everything but the verilated core tests, with the
+# fake-UIO frame tests on small D = 64 cores (README.md, Testing).
+# `make sanitize-host` is the quickest check: the host core library, the
+# driver and elas_host_tests (no OpenCV tools, no verilated models).
 SAN_BUILD ?= build-sanitize
 SAN_VERIF ?= common;support;dense;soc
 SAN_ENV = ASAN_OPTIONS=detect_leaks=1:abort_on_error=1 UBSAN_OPTIONS=print_stacktrace=1
@@ -126,4 +128,4 @@ cross:
 	cd build-arm && ctest --output-on-failure -j $(JOBS)
 
 clean:
-	rm -rf $(BUILD) $(SAN_BUILD) build-sanitize-host build-arm out
+	rm -rf $(BUILD) $(SAN_BUILD) build-sanitize-ci build-sanitize-host build-arm out
