@@ -123,7 +123,7 @@ HostRun run_host(HostInput& h, const elas::PipelineParams& p, std::vector<elas::
   };
   elas::GridMasks grid;
   std::vector<elas::SupportPoint> used;
-  run.one_pass = p.host.support_max_points > 0;
+  run.one_pass = elas::support_bound_applies(h.kept.size(), p.host);
   if (run.one_pass) {  // as run_host_stages: one pass
     elas::build_grid_and_subsample(h.kept, h.width, h.height, p.dense.grid_size, p.dense.disp_num, p.synth.num_disp,
                                    p.host, grid, used);

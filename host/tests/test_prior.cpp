@@ -139,15 +139,29 @@ TEST_CASE("subsample_cells equals the literal rule on random raster sets", "[pri
   }
 }
 
-TEST_CASE("H2 bound: at most N points, the smallest block size that keeps to it", "[prior]") {
+TEST_CASE("H2 bound: at most N points; SPEC's every K-th while it keeps to N, else the smallest block size that does",
+          "[prior]") {
   std::mt19937 rng(5);
-  for (int iter = 0; iter < 20; ++iter) {
+  int bounded = 0, spec_rule = 0;
+  for (int iter = 0; iter < 40; ++iter) {
     const int w = std::uniform_int_distribution<int>(20, 400)(rng), h = std::uniform_int_distribution<int>(20, 200)(rng);
     const auto pts = random_raster_points(rng, w, h, 0.3);
     HostParams hp;
+    hp.subsample = std::uniform_int_distribution<int>(1, 12)(rng);
     hp.support_max_points = std::uniform_int_distribution<int>(2, 3000)(rng);
+    INFO("iteration " << iter << ": " << w << "x" << h << ", " << pts.size() << " points, K " << hp.subsample << ", N "
+                      << hp.support_max_points);
     const auto used = subsample(pts, hp, w, h);
     CHECK(used.size() <= static_cast<std::size_t>(hp.support_max_points));
+    const std::vector<SupportPoint> every_kth = subsample(pts, hp.subsample);
+    const bool applies = every_kth.size() > static_cast<std::size_t>(hp.support_max_points);
+    CHECK(support_bound_applies(pts.size(), hp) == applies);
+    if (!applies) {
+      CHECK(used == every_kth);
+      ++spec_rule;
+      continue;
+    }
+    ++bounded;
     int cell = support_cell_size(hp.support_max_points, w, h);
     CHECK(static_cast<long long>((w + cell - 1) / cell) * ((h + cell - 1) / cell) <= hp.support_max_points);
     if (cell > 1)
@@ -155,9 +169,23 @@ TEST_CASE("H2 bound: at most N points, the smallest block size that keeps to it"
     while (subsample_cells(pts, cell, w, h).size() > static_cast<std::size_t>(hp.support_max_points)) ++cell;
     CHECK(used == subsample_cells(pts, cell, w, h));
   }
+  CHECK(bounded >= 10);  // both branches drawn often
+  CHECK(spec_rule >= 10);
+  // The edge: N = ceil(n / K) keeps SPEC's points, one fewer takes blocks.
+  const std::vector<SupportPoint> nine{{0, 0, 1}, {1, 0, 1}, {2, 0, 1}, {3, 0, 1}, {4, 0, 1},
+                                       {5, 0, 1}, {6, 0, 1}, {7, 0, 1}, {8, 0, 1}};
+  HostParams edge;
+  edge.subsample = 3;
+  edge.support_max_points = 3;
+  CHECK(!support_bound_applies(nine.size(), edge));
+  CHECK(subsample(nine, edge, 9, 1) == subsample(nine, 3));
+  edge.support_max_points = 2;
+  CHECK(support_bound_applies(nine.size(), edge));
+  CHECK(subsample(nine, edge, 9, 1) == subsample_cells(nine, 5, 9, 1));
   HostParams spec;  // support_max_points = 0: SPEC §8's every K-th record
   const std::vector<SupportPoint> row{{0, 0, 1}, {1, 0, 1}, {2, 0, 1}, {3, 0, 1}, {4, 0, 1}, {5, 0, 1}, {6, 0, 1}, {7, 0, 1}, {8, 0, 1}};
   CHECK(subsample(row, spec, 9, 1) == subsample(row, 8));
+  CHECK(!support_bound_applies(row.size(), spec));
 }
 
 TEST_CASE("H1 + H2 in one pass equal build_grid and subsample, and throw what they throw", "[prior][grid]") {
@@ -177,7 +205,8 @@ TEST_CASE("H1 + H2 in one pass equal build_grid and subsample, and throw what th
     CHECK(used == subsample(pts, hp, w, h));
   }
   HostParams hp;
-  hp.support_max_points = 100;
+  hp.subsample = 1;  // three points, at most two: the bound applies
+  hp.support_max_points = 2;
   GridMasks grid;
   std::vector<SupportPoint> used;
   const auto same_error = [&](const std::vector<SupportPoint>& pts, const char* stage) {
@@ -191,10 +220,10 @@ TEST_CASE("H1 + H2 in one pass equal build_grid and subsample, and throw what th
     CHECK_THAT(sequential, Catch::Contains(stage));
     CHECK_THROWS_WITH(build_grid_and_subsample(pts, 10, 10, 4, 64, 64, hp, grid, used), sequential);
   };
-  same_error({{0, 5, 1}, {3, 4, 1}}, "subsample_cells");               // rows out of order
-  same_error({{5, 5, 1}, {3, 5, 1}}, "subsample_cells");               // columns out of order
-  same_error({{0, 5, 1}, {3, 4, 1}, {12, 6, 1}}, "build_grid");        // H1 refuses a later point first
-  same_error({{0, 1, 1}, {3, 4, 300}}, "build_grid");                  // d outside 0..255
+  same_error({{0, 5, 1}, {3, 4, 1}, {5, 4, 1}}, "subsample_cells");   // rows out of order
+  same_error({{5, 5, 1}, {3, 5, 1}, {7, 5, 1}}, "subsample_cells");   // columns out of order
+  same_error({{0, 5, 1}, {3, 4, 1}, {12, 6, 1}}, "build_grid");       // H1 refuses a later point first
+  same_error({{0, 1, 1}, {3, 4, 300}, {5, 5, 1}}, "build_grid");      // d outside 0..255
 }
 
 TEST_CASE("subsample_cells rejects bad input", "[prior]") {

@@ -35,13 +35,13 @@ GridMasks build_grid(const std::vector<SupportPoint>& pts, int width, int height
     // One image row (any order is accepted: a row here is a run of one y).
     const int y = q[i].y;
     if (y < 0 || y >= height) bad_grid_point(q[i], width, height);
-    writer.row(y);
+    const std::size_t begin = i;
     for (; i < n && q[i].y == y; ++i) {
       const SupportPoint& p = q[i];
       if (static_cast<unsigned>(p.x) >= static_cast<unsigned>(width) || static_cast<unsigned>(p.d) > 255u)
         bad_grid_point(p, width, height);
-      writer.add(p);
     }
+    writer.add_row(y, q + begin, q + i);
   }
   return diffusion ? diffuse(g) : g;
 }
@@ -49,7 +49,7 @@ GridMasks build_grid(const std::vector<SupportPoint>& pts, int width, int height
 void build_grid_and_subsample(const std::vector<SupportPoint>& pts, int width, int height, int grid_size,
                               int disp_num, int num_disp, const HostParams& h, GridMasks& grid,
                               std::vector<SupportPoint>& used) {
-  if (h.support_max_points <= 0) {  // every K-th record: nothing to share
+  if (!support_bound_applies(pts.size(), h)) {  // every K-th record: nothing to share
     grid = build_grid(pts, width, height, grid_size, disp_num, num_disp, h.grid_diffusion);
     used = subsample(pts, h, width, height);
     return;
@@ -72,8 +72,7 @@ void build_grid_and_subsample(const std::vector<SupportPoint>& pts, int width, i
       break;
     }
     prev_y = y;
-    writer.row(y);
-    cells.row(y, i);
+    const int begin = i;
     int prev_x = -1;
     for (; i < n && q[i].y == y; ++i) {
       const SupportPoint& p = q[i];
@@ -82,9 +81,11 @@ void build_grid_and_subsample(const std::vector<SupportPoint>& pts, int width, i
         break;
       }
       prev_x = p.x;
-      writer.add(p);
-      cells.point(i);
     }
+    if (!ok) break;
+    writer.add_row(y, q + begin, q + i);
+    cells.row(y, begin);
+    for (int k = begin; k < i; ++k) cells.point(k);
   }
   if (!ok) {
     grid = build_grid(pts, width, height, grid_size, disp_num, num_disp, h.grid_diffusion);

@@ -25,55 +25,58 @@ inline void quotient_table(std::vector<int>& t, int n, int cell) {
   }
 }
 
-// H1: bits d-1, d, d+1 (clamped) of each point's cell. The caller checks
-// 0 <= y < height, 0 <= x < width and 0 <= d <= 255.
+// H1: bits d-1, d, d+1 (clamped) of each point's cell, fed one run of
+// points of one image row at a time. The caller checks 0 <= y < height,
+// 0 <= x < width and 0 <= d <= 255.
 class GridWriter {
  public:
+  static constexpr int kMaxWords = 4;  // grid_words(256)
+
   GridWriter(GridMasks& g, int width, int grid_size, int disp_num)
       : data_(g.beats().data()), row_words_(static_cast<std::size_t>(g.cols()) * g.words_per_cell()),
-        grid_size_(grid_size) {
+        words_(g.words_per_cell()), grid_size_(grid_size) {
     // Per column, the offset of its cell within a row of cells (no division
-    // per point); per disparity, the word and the bits d-1, d, d+1 (clamped)
-    // as at most two masks, the second for the next word.
+    // per point); per disparity, the bits d-1, d, d+1 (clamped) as a
+    // cell-sized mask (words past the cell's are zero).
     static thread_local std::vector<int> col_offset;  // kept: no allocation per frame
     col_offset.resize(static_cast<std::size_t>(std::max(width, 0)));
-    const int words = g.words_per_cell();
-    for (int x = 0; x < width; ++x) col_offset[x] = x / grid_size * words;
+    for (int x = 0; x < width; ++x) col_offset[x] = x / grid_size * words_;
     col_offset_ = col_offset.data();
     for (int d = 0; d < 256; ++d) {
-      bits_[d] = {std::max(0, d - 1) >> 6, 0, 0};
+      for (int w = 0; w < kMaxWords; ++w) mask_[d][w] = 0;
       for (int b = std::max(0, d - 1); b <= std::min(disp_num - 1, d + 1); ++b)
-        ((b >> 6) == bits_[d].word ? bits_[d].lo : bits_[d].hi) |= std::uint64_t{1} << (b & 63);
+        mask_[d][b >> 6] |= std::uint64_t{1} << (b & 63);
     }
   }
-  void row(int y) {
-    row_ = data_ + static_cast<std::size_t>(y / grid_size_) * row_words_;
-    last_ = nullptr;
-    last_d_ = -1;
-  }
-  void add(const SupportPoint& p) {
-    std::uint64_t* cell = row_ + col_offset_[p.x];
-    if (cell == last_ && p.d == last_d_) return;  // runs of one disparity in a cell
-    last_ = cell;
-    last_d_ = p.d;
-    const Bits& b = bits_[p.d];
-    cell[b.word] |= b.lo;
-    if (b.hi) cell[b.word + 1] |= b.hi;
+
+  // The points [p, end) of image row y. A run of points in one cell is
+  // ORed in registers and written once: a per-point read-modify-write of
+  // the cell would chain every point to the one before through memory,
+  // and a test for repeated disparities mispredicts on real scenes.
+  void add_row(int y, const SupportPoint* p, const SupportPoint* end) {
+    std::uint64_t* row = data_ + static_cast<std::size_t>(y / grid_size_) * row_words_;
+    while (p != end) {
+      const int offset = col_offset_[p->x];
+      std::uint64_t a0 = 0, a1 = 0, a2 = 0, a3 = 0;
+      for (; p != end && col_offset_[p->x] == offset; ++p) {
+        const std::uint64_t* m = mask_[p->d];
+        a0 |= m[0];
+        a1 |= m[1];
+        a2 |= m[2];
+        a3 |= m[3];
+      }
+      std::uint64_t* cell = row + offset;
+      const std::uint64_t acc[kMaxWords] = {a0, a1, a2, a3};
+      for (int w = 0; w < words_; ++w) cell[w] |= acc[w];
+    }
   }
 
  private:
-  struct Bits {
-    int word;
-    std::uint64_t lo, hi;
-  };
   std::uint64_t* data_;
   std::size_t row_words_;
-  int grid_size_;
+  int words_, grid_size_;
   const int* col_offset_ = nullptr;
-  Bits bits_[256];
-  std::uint64_t* row_ = nullptr;
-  const std::uint64_t* last_ = nullptr;
-  int last_d_ = -1;
+  std::uint64_t mask_[256][kMaxWords];
 };
 
 // H2's bounded rule (subsample_cells). The caller checks the points (raster

@@ -82,7 +82,7 @@ void run_host_stages(PipelineResult& r, const PipelineInputs& in, const Pipeline
   r.prior_stats = {};
   const bool triangulated = !in.prior_override && !p.grid_only && in.triangulate;
   // The bounded H2 rule shares H1's pass over the F4 points (one stage).
-  const bool one_pass = triangulated && p.host.support_max_points > 0;
+  const bool one_pass = triangulated && support_bound_applies(r.kept.size(), p.host);
   if (one_pass) {
     build_grid_and_subsample(r.kept, r.width, r.height, p.dense.grid_size, p.dense.disp_num, p.synth.num_disp,
                              p.host, r.grid, r.used);

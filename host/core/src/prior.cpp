@@ -61,9 +61,14 @@ int support_cell_size(int max_points, int width, int height) {
   return s;
 }
 
+bool support_bound_applies(std::size_t records, const HostParams& h) {
+  const std::size_t k = static_cast<std::size_t>(std::max(h.subsample, 1));
+  return h.support_max_points > 0 && (records + k - 1) / k > static_cast<std::size_t>(h.support_max_points);
+}
+
 std::vector<SupportPoint> subsample(const std::vector<SupportPoint>& pts, const HostParams& h, int width,
                                     int height) {
-  if (h.support_max_points <= 0) return subsample(pts, h.subsample);
+  if (!support_bound_applies(pts.size(), h)) return subsample(pts, h.subsample);
   // Usually one pass; a frame with many split blocks takes the next size.
   for (int cell = support_cell_size(h.support_max_points, width, height);; ++cell) {
     std::vector<SupportPoint> out = subsample_cells(pts, cell, width, height);
@@ -339,7 +344,28 @@ struct Bound32 {
   }
 };
 
+// floor(a / b), b > 0. An edge's divisor is its height in rows, almost
+// always small: for b < kEdgeRecipSize and |a / b| < 2^16, a multiply by
+// the reciprocal floor(2^46 / b) + 1 of a table instead of a division (the
+// Cortex-A9 has no divider; here it is a few times faster than idiv). With
+// t = a + 2^16 b in 0 .. 2^17 b and b < 2^11: t b < 2^39 < 2^46, so
+// (t * inv) >> 46 = floor(t / b) exactly (the argument of kRecipShift), and
+// t * inv < 2^63 + t fits 64 unsigned bits.
+constexpr int kEdgeRecipShift = 46, kEdgeRecipSize = 2048;
+constexpr std::int32_t kEdgeBias = std::int32_t{1} << 16;
+constexpr std::array<std::uint64_t, kEdgeRecipSize> make_edge_recip_table() {
+  std::array<std::uint64_t, kEdgeRecipSize> t{};
+  for (int b = 1; b < kEdgeRecipSize; ++b)
+    t[static_cast<std::size_t>(b)] = (std::uint64_t{1} << kEdgeRecipShift) / static_cast<std::uint64_t>(b) + 1;
+  return t;
+}
+constexpr std::array<std::uint64_t, kEdgeRecipSize> kEdgeRecip = make_edge_recip_table();
+
 inline std::int32_t floor_div32(std::int32_t a, std::int32_t b) {  // b > 0
+  if (b < kEdgeRecipSize && a >= -b * kEdgeBias && a < b * kEdgeBias) {
+    const std::uint64_t t = static_cast<std::uint64_t>(a + b * kEdgeBias);
+    return static_cast<std::int32_t>((t * kEdgeRecip[static_cast<std::size_t>(b)]) >> kEdgeRecipShift) - kEdgeBias;
+  }
   const std::int32_t q = a / b;
   return q - ((a % b != 0) & (a < 0));
 }

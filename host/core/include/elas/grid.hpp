@@ -44,9 +44,9 @@ GridMasks build_grid(const std::vector<SupportPoint>& pts, int width, int height
 GridMasks diffuse(const GridMasks& g);
 
 // H1 and H2 together: grid = build_grid(pts, ..., h.grid_diffusion) and
-// used = subsample(pts, h, width, height), the same results. With the
-// bounded H2 rule (h.support_max_points > 0) both run in one pass over the
-// points, each point read once; with the SPEC rule one after the other.
+// used = subsample(pts, h, width, height), the same results. When H2's
+// bound applies (support_bound_applies) both run in one pass over the
+// points, a row of points at a time; otherwise one after the other.
 // Throws what the two would throw.
 void build_grid_and_subsample(const std::vector<SupportPoint>& pts, int width, int height, int grid_size,
                               int disp_num, int num_disp, const HostParams& h, GridMasks& grid,

@@ -67,8 +67,9 @@ struct DenseParams {
 // Host-side options (H1, H2, H4).
 struct HostParams {
   int subsample = 8;          // K (SPEC §8 rule), used when support_max_points = 0
-  // H2 bound: 0 = SPEC §8 (every K-th record); N > 0 = at most N points,
-  // one per block of the smallest size that gives at most N blocks.
+  // H2 bound: 0 = SPEC §8 (every K-th record) always; N > 0 = at most N
+  // points: SPEC §8's rule while it keeps at most N, otherwise one or two
+  // per block of the smallest size that gives at most N points.
   int support_max_points = 0;
   bool corners = false;
   bool grid_diffusion = false;

@@ -26,10 +26,14 @@ constexpr int kSupportCellRange = 2;
 std::vector<SupportPoint> subsample_cells(const std::vector<SupportPoint>& pts, int cell, int width, int height);
 // The smallest block size with at most max_points (>= 1) blocks.
 int support_cell_size(int max_points, int width, int height);
-// H2 as configured. h.support_max_points = N > 0: subsample_cells with the
-// smallest block size, from support_cell_size(N, ...) up, that keeps at most
-// N points (usually the first). Otherwise every h.subsample-th record
-// (SPEC §8).
+// Whether H2's bound changes anything for a frame of `records` F4 points:
+// h.support_max_points = N > 0 and SPEC §8's every K-th record would keep
+// more than N (ceil(records / K) > N).
+bool support_bound_applies(std::size_t records, const HostParams& h);
+// H2 as configured. Every h.subsample-th record (SPEC §8), unless
+// support_bound_applies: then subsample_cells with the smallest block size,
+// from support_cell_size(N, ...) up, that keeps at most N points (usually
+// the first).
 std::vector<SupportPoint> subsample(const std::vector<SupportPoint>& pts, const HostParams& h, int width, int height);
 
 // Appends (0,0), (W-1,0), (0,H-1), (W-1,H-1) with the disparity of the
