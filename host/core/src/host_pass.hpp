@@ -55,21 +55,22 @@ class GridWriter {
   // and a test for repeated disparities mispredicts on real scenes.
   void add_row(int y, const SupportPoint* p, const SupportPoint* end) {
     std::uint64_t* row = data_ + static_cast<std::size_t>(y / grid_size_) * row_words_;
-    while (p != end) {
-      const int offset = col_offset_[p->x];
-      std::uint64_t a0 = 0, a1 = 0, a2 = 0, a3 = 0;
-      for (; p != end && col_offset_[p->x] == offset; ++p) {
-        const std::uint64_t* m = mask_[p->d];
-        a0 |= m[0];
-        a1 |= m[1];
-        a2 |= m[2];
-        a3 |= m[3];
-      }
-      std::uint64_t* cell = row + offset;
-      const std::uint64_t acc[kMaxWords] = {a0, a1, a2, a3};
-      for (int w = 0; w < words_; ++w) cell[w] |= acc[w];
+    switch (words_) {
+      case 1: return add_words<1>(row, p, end);
+      case 2: return add_words<2>(row, p, end);
+      case 3: return add_words<3>(row, p, end);
+      default: return add_words<4>(row, p, end);
     }
   }
+  template <int Words>
+  void add_words(std::uint64_t* row, const SupportPoint* p, const SupportPoint* end) {
+    for (; p != end; ++p) {
+      std::uint64_t* cell = row + col_offset_[p->x];
+      const std::uint64_t* m = mask_[p->d];
+      for (int w = 0; w < Words; ++w) cell[w] |= m[w];
+    }
+  }
+
 
  private:
   std::uint64_t* data_;
