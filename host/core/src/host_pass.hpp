@@ -25,8 +25,8 @@ inline void quotient_table(std::vector<int>& t, int n, int cell) {
   }
 }
 
-// H1: bits d-1, d, d+1 (clamped) of each point's cell, fed one run of
-// points of one image row at a time. The caller checks 0 <= y < height,
+// H1: bits d-1, d, d+1 (clamped) of each point's cell, fed the points of
+// one image row at a time. The caller checks 0 <= y < height,
 // 0 <= x < width and 0 <= d <= 255.
 class GridWriter {
  public:
@@ -49,10 +49,11 @@ class GridWriter {
     }
   }
 
-  // The points [p, end) of image row y. A run of points in one cell is
-  // ORed in registers and written once: a per-point read-modify-write of
-  // the cell would chain every point to the one before through memory,
-  // and a test for repeated disparities mispredicts on real scenes.
+  // The points [p, end) of image row y: each point ORs its mask into its
+  // cell, every word of it, with no branch. (Measured, synthetic 1242x375 /
+  // Aloe half: a test that skips repeated disparities, 0.70 / 0.78 ms,
+  // mispredicts on real scenes; ORing a cell's run of points in registers,
+  // 0.70 / 0.54 ms, mispredicts at each run's end; this, 0.53 / 0.33 ms.)
   void add_row(int y, const SupportPoint* p, const SupportPoint* end) {
     std::uint64_t* row = data_ + static_cast<std::size_t>(y / grid_size_) * row_words_;
     switch (words_) {
@@ -62,6 +63,8 @@ class GridWriter {
       default: return add_words<4>(row, p, end);
     }
   }
+
+ private:
   template <int Words>
   void add_words(std::uint64_t* row, const SupportPoint* p, const SupportPoint* end) {
     for (; p != end; ++p) {
@@ -71,8 +74,6 @@ class GridWriter {
     }
   }
 
-
- private:
   std::uint64_t* data_;
   std::size_t row_words_;
   int words_, grid_size_;
