@@ -73,6 +73,7 @@ void build_grid_and_subsample(const std::vector<SupportPoint>& pts, int width, i
     }
     prev_y = y;
     const int begin = i;
+    cells.row(y, begin);
     int prev_x = -1;
     for (; i < n && q[i].y == y; ++i) {
       const SupportPoint& p = q[i];
@@ -81,11 +82,10 @@ void build_grid_and_subsample(const std::vector<SupportPoint>& pts, int width, i
         break;
       }
       prev_x = p.x;
+      cells.point(i);
     }
     if (!ok) break;
-    writer.add_row(y, q + begin, q + i);
-    cells.row(y, begin);
-    for (int k = begin; k < i; ++k) cells.point(k);
+    writer.add_row(y, q + begin, q + i);  // the row's points, checked
   }
   if (!ok) {
     grid = build_grid(pts, width, height, grid_size, disp_num, num_disp, h.grid_diffusion);
