@@ -4,6 +4,7 @@
 #include <array>
 #include <atomic>
 #include <cstdint>
+#include <cstring>
 #include <limits>
 #include <stdexcept>
 #include <string>
@@ -333,6 +334,18 @@ long long raster_spans(FrameBuffer& fb, const RasterTriangle& t, std::int64_t dm
 // a test per row, and the left and right edges are separate fixed-size
 // lists (NL + NR = 3, or 2 with a horizontal edge) so the row loop has no
 // branch on an edge's kind.
+// The prior byte and its flag are the upper half of a frame word
+// (FrameBuffer: bits 16-23 and 24, bits 25-31 zero): written as one 16-bit
+// store, without reading the word, where the target is little-endian.
+inline void set_prior_half(std::uint32_t* w, std::uint32_t mu) {
+#if defined(__BYTE_ORDER__) && __BYTE_ORDER__ == __ORDER_LITTLE_ENDIAN__
+  const std::uint16_t upper = static_cast<std::uint16_t>(mu | 0x100u);
+  std::memcpy(reinterpret_cast<unsigned char*>(w) + 2, &upper, 2);
+#else
+  *w = (*w & 0x0000FFFFu) | (mu << 16) | (1u << 24);
+#endif
+}
+
 struct Bound32 {
   std::int32_t q, r, den, sq, sr;
   void next_row() {
@@ -393,7 +406,7 @@ long long raster_rows(FrameBuffer& fb, const RasterTriangle& t, const Bound32* l
       std::uint32_t* p = &fb.words[fb.idx(lo, y)];
       std::uint64_t n = n_row + a2 * static_cast<std::uint64_t>(lo);
       for (std::int32_t x = lo; x <= hi; ++x, ++p, n += a2)
-        *p = (*p & 0x0000FFFFu) | (static_cast<std::uint32_t>((n * inv) >> kRecipShift) << 16) | (1u << 24);
+        set_prior_half(p, static_cast<std::uint32_t>((n * inv) >> kRecipShift));
       count += hi - lo + 1;
     }
     for (int k = 0; k < NL; ++k) l[k].next_row();
