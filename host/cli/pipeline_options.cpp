@@ -14,7 +14,7 @@ void add_pipeline_options(CLI::App& c, PipelineParams& p, PipelineOptionValues& 
   c.add_option("--dense-window", o.dense_window, "census window of the dense stage (odd, 3..9; default 5; sets the default PEN table)");
   c.add_option("--subsample", p.host.subsample, "K: keep every K-th support point for the triangulation")->capture_default_str();
   c.add_option("--max-points", p.host.support_max_points,
-               "H2 bound: at most N points for the triangulation: every K-th while that keeps to N, else one or two per block of a uniform grid (0 = every K-th always, SPEC §8)")
+               "H2 bound: at most N points for the triangulation: every K-th while that keeps to N, else one per block of a uniform grid (0 = every K-th always)")
       ->capture_default_str();
   c.add_option("--grid", p.dense.grid_size, "G: grid cell size (GRID_SIZE, 4..64)")->capture_default_str();
   c.add_flag("--grid-only", p.grid_only, "no triangulation: prior NONE everywhere");

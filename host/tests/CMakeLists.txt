@@ -20,7 +20,7 @@ if(TARGET elas-soc)
   add_test(NAME accuracy.spec12_dev_pairs
            COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/test_spec12.sh $<TARGET_FILE:elas-soc> ${CMAKE_SOURCE_DIR}/../shared/datasets)
   set_tests_properties(accuracy.spec12_dev_pairs PROPERTIES SKIP_RETURN_CODE 77)
-  # SPEC v2.1: --no-support-lr --min-support 20 --grid 20 --max-points 0 is v2 bit for bit
+  # SPEC v2.1: --no-support-lr --min-support 20 --grid 20 is v2 bit for bit
   add_test(NAME cli.v2_compat
            COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/test_v2_compat.sh $<TARGET_FILE:elas-soc> ${CMAKE_SOURCE_DIR}/../shared/datasets)
   set_tests_properties(cli.v2_compat PROPERTIES SKIP_RETURN_CODE 77)

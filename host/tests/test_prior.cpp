@@ -139,7 +139,7 @@ TEST_CASE("subsample_cells equals the literal rule on random raster sets", "[pri
   }
 }
 
-TEST_CASE("H2 bound: at most N points, SPEC's every K-th while it keeps to N, else the smallest block size that does",
+TEST_CASE("H2 bound: at most N points; SPEC's every K-th while it keeps to N, else the smallest block size that does",
           "[prior]") {
   std::mt19937 rng(5);
   int bounded = 0, spec_rule = 0;
@@ -182,7 +182,7 @@ TEST_CASE("H2 bound: at most N points, SPEC's every K-th while it keeps to N, el
   edge.support_max_points = 2;
   CHECK(support_bound_applies(nine.size(), edge));
   CHECK(subsample(nine, edge, 9, 1) == subsample_cells(nine, 5, 9, 1));
-  HostParams spec;  // the default bound: a frame this small keeps SPEC §8's every K-th record
+  HostParams spec;  // support_max_points = 0: SPEC §8's every K-th record
   const std::vector<SupportPoint> row{{0, 0, 1}, {1, 0, 1}, {2, 0, 1}, {3, 0, 1}, {4, 0, 1}, {5, 0, 1}, {6, 0, 1}, {7, 0, 1}, {8, 0, 1}};
   CHECK(subsample(row, spec, 9, 1) == subsample(row, 8));
   CHECK(!support_bound_applies(row.size(), spec));

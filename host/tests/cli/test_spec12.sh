@@ -1,10 +1,7 @@
 #!/usr/bin/env bash
 # SPEC §12 reproduction on the development pairs in ../shared/datasets, at
 # the v2.1 defaults and, with the switches that give exactly v2
-# (--no-support-lr --min-support 20 --grid 20 --max-points 0), at v2. (At
-# v2's switches cones keeps 13,266 points by SPEC §8's rule, more than the
-# project's default H2 bound of 12,600: --max-points 0 keeps SPEC §8's rule,
-# v2's only one; at the v2.1 defaults every pair is within the bound.)
+# (--no-support-lr --min-support 20 --grid 20), at v2.
 # Grid-only results are fully determined by the spec: they must equal the
 # independent model's figures to the printed precision. With the prior they
 # depend on the Delaunay's tie-breaks: the two error figures must land
@@ -44,7 +41,7 @@ check() {
   fi
 }
 
-v2=(--no-support-lr --min-support 20 --grid 20 --max-points 0)
+v2=(--no-support-lr --min-support 20 --grid 20)
 
 # NAME D LEFT RIGHT GT GTSCALE, then per version: grid-only interp / est / density
 # (v2: interp only, as SPEC §12 prints it), with prior interp / est / density.

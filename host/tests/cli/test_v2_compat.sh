@@ -1,6 +1,5 @@
 #!/usr/bin/env bash
-# SPEC v2.1: SUPPORT_LR_EN = 0, MIN_SUPPORT = 20 and G = 20 give exactly v2,
-# with SPEC §8's H2 rule for every frame (--max-points 0: v2 had no bound);
+# SPEC v2.1: SUPPORT_LR_EN = 0, MIN_SUPPORT = 20 and G = 20 give exactly v2;
 # with the dense stages beyond SPEC §9 off too (SUBPIXEL_EN = 0, MEDIAN = 0,
 # docs/spec-decisions.md), every dump of today's tool must equal, byte for
 # byte, what the v2 tool wrote (v2_outputs.sha256, regenerated as
@@ -14,7 +13,7 @@ if [[ ! -d $data ]]; then
   [[ ${CI:-} == true ]] && exit 1   # CI relies on this test: missing data fails
   exit 77
 fi
-got=$("$here/v2_outputs.sh" "$elas" "$data" --no-support-lr --min-support 20 --grid 20 --max-points 0 --no-subpixel --median 0) || { echo "FAIL: runs"; exit 1; }
+got=$("$here/v2_outputs.sh" "$elas" "$data" --no-support-lr --min-support 20 --grid 20 --no-subpixel --median 0) || { echo "FAIL: runs"; exit 1; }
 if diff <(grep -v '^#' "$here/v2_outputs.sha256") <(echo "$got"); then
   echo "$(wc -l <<<"$got") dumps equal the v2 tool's"
 else

@@ -64,21 +64,13 @@ struct DenseParams {
   int median = 3;           // MEDIAN: 0 = off, 3 = 3x3 median of the output
 };
 
-// H2's default bound: above the largest SPEC §8 set of the development
-// pairs (cones, 12,514 points), so that they keep SPEC §8's points, and
-// low enough that H1..H4 of a 1242x375 frame stay within ~3 ms here
-// (docs/spec-decisions.md, "H2 bound").
-constexpr int kDefaultSupportMaxPoints = 12600;
-
 // Host-side options (H1, H2, H4).
 struct HostParams {
   int subsample = 8;          // K (SPEC §8 rule), used when support_max_points = 0
   // H2 bound: 0 = SPEC §8 (every K-th record) always; N > 0 = at most N
   // points: SPEC §8's rule while it keeps at most N, otherwise one or two
-  // per block of the smallest size that gives at most N points. The
-  // default keeps every development pair on SPEC §8's rule and a
-  // KITTI-size frame within the host budget (docs/spec-decisions.md).
-  int support_max_points = kDefaultSupportMaxPoints;
+  // per block of the smallest size that gives at most N points.
+  int support_max_points = 0;
   bool corners = false;
   bool grid_diffusion = false;
   // Plane validity: -slope_neg < a < slope_pos, as exact fractions
