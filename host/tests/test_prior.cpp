@@ -139,7 +139,7 @@ TEST_CASE("subsample_cells equals the literal rule on random raster sets", "[pri
   }
 }
 
-TEST_CASE("H2 bound: at most N points; SPEC's every K-th while it keeps to N, else the smallest block size that does",
+TEST_CASE("H2 bound: at most N points, SPEC's every K-th while it keeps to N, else the smallest block size that does",
           "[prior]") {
   std::mt19937 rng(5);
   int bounded = 0, spec_rule = 0;
