@@ -313,7 +313,9 @@ int run_match(MatchOptions& o, const elas::PipelineParams& base) {
   BackendRun run = o.backend == "sim" ? run_sim(in, p, o) : BackendRun{elas::run_pipeline(in, p), {}, {}, true};
   elas::PipelineResult& r = run.result;
   const auto t0 = std::chrono::steady_clock::now();
-  const std::vector<std::uint16_t> disp = post_process(r.dense.disp, r.width, r.height, post);
+  // Moved, not copied: a fresh copy of the frame costs a page fault per
+  // 4 KiB here (2.4 ms of 2.4 ms at 1242x375 with both stages off).
+  const std::vector<std::uint16_t> disp = post_process(std::move(r.dense.disp), r.width, r.height, post);
   r.stages.push_back({"H5 host post-processing",
                       std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count()});
 
@@ -432,8 +434,8 @@ int run_eval_set(EvalSetOptions& o, const elas::PipelineParams& base) {
     p.threads = 1;  // the workers run pairs in parallel
     elas::validate_frame(left.width, left.height, p);
     const auto t0 = std::chrono::steady_clock::now();
-    const elas::PipelineResult r = elas::run_pipeline(pipeline_inputs(left, right, nullptr), p);
-    const std::vector<std::uint16_t> disp = post_process(r.dense.disp, r.width, r.height, post);
+    elas::PipelineResult r = elas::run_pipeline(pipeline_inputs(left, right, nullptr), p);
+    const std::vector<std::uint16_t> disp = post_process(std::move(r.dense.disp), r.width, r.height, post);
     elas::PairOutcome out;
     out.ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
     out.width = r.width;
