@@ -217,7 +217,7 @@ int main(int argc, char** argv) {
   app.add_option("--disparities", disparities)->capture_default_str();
   app.add_option("--repeat", repeat, "runs per measurement, the median is printed (default 5; --host-only 51; --sequence 5 per frame)");
   app.add_option("--subsample", base.host.subsample, "H2: K")->capture_default_str();
-  app.add_option("--max-points", base.host.support_max_points, "H2 bound (0 = every K-th)")->capture_default_str();
+  app.add_option("--max-points", base.host.support_max_points, "H2 bound: at most N points, every K-th while that fits (0 = every K-th always; 12600 = the bounded-time setting)")->capture_default_str();
   app.add_flag("--grid-only", grid_only);
   app.add_flag("--host-only", host_only, "time H1..H4 alone, one thread, with the Cortex-A9 estimate");
   app.add_option("--sequence", sequence, "time H1..H4 per frame over N synthetic frames (seeds 1..N)");
