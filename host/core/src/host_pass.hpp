@@ -44,7 +44,8 @@ class GridWriter {
     col_offset_ = col_offset.data();
     for (int d = 0; d < 256; ++d) {
       for (int w = 0; w < kMaxWords; ++w) mask_[d][w] = 0;
-      for (int b = std::max(0, d - 1); b <= std::min(disp_num - 1, d + 1); ++b)
+      // (Bits past 255 cannot be set: no cell has them, and records carry d <= 255.)
+      for (int b = std::max(0, d - 1); b <= std::min({disp_num - 1, d + 1, 64 * kMaxWords - 1}); ++b)
         mask_[d][b >> 6] |= std::uint64_t{1} << (b & 63);
     }
   }
