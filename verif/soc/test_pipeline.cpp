@@ -179,6 +179,22 @@ TEST_CASE("schedule model: the pipeline's policy replayed with durations", "[soc
   CHECK(schedule_frames(fpga_bound, {2, 2, true}).period_ms == Approx(3.5).margin(0.05));
   // One frame: its steps in a row, whatever the shape.
   CHECK(schedule_frames({FrameCost{1, 2, 3, 4}}, {2, 2, true}).makespan_ms == Approx(10));
+  // Two pairs, frame 0 slow on the host: frame 1 (pair 1) is done first but
+  // is out only after frame 0, so no interval is negative.
+  const std::vector<FrameCost> slow_first{{0, 1, 20, 1}, {0, 1, 1, 1}, {0, 1, 1, 1}, {0, 1, 1, 1}};
+  const auto two_pairs = schedule_frames(slow_first, {2, 2, true});
+  // Frame 0 is done at 1 + 20 + 1 = 22; frames 1 and 3 (pair 1) at 3 and 5
+  // but out after it; frame 2's dense pass follows frame 0's on pair 0: 23.
+  CHECK(two_pairs.makespan_ms == Approx(23));
+  CHECK(two_pairs.period_ms == Approx(23.0 / 4));  // short: timed from the start
+  // A short sequence with one slow frame in the middle is timed from the
+  // start (fill and the slow frame included), not by the burst of queued
+  // results after it.
+  std::vector<FrameCost> one_slow(6, FrameCost{0, 2, 10, 2});
+  one_slow[2].host = 100;
+  const auto burst = schedule_frames(one_slow, {1, 2, true});
+  CHECK(burst.period_ms == Approx(burst.makespan_ms / 6));
+  CHECK(burst.period_ms > 10);
   // The modeled rates of a sequence: 4 schedules, pipelining never slower.
   elas::driver::FrameFigures f;
   f.stats.support.cycles = 1'000'000;  // 5 ms at 200 MHz

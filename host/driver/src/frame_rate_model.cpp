@@ -9,6 +9,9 @@
 namespace elas::driver {
 namespace {
 
+// Sequences shorter than this are timed from the start (schedule_frames).
+constexpr std::size_t kSteadyStateFrames = 16;
+
 bool is_fpga_stage(const std::string& name) {
   const std::string fpga = "(FPGA)";
   return name.size() >= fpga.size() && name.compare(name.size() - fpga.size(), fpga.size(), fpga) == 0;
@@ -134,12 +137,18 @@ ScheduleRun schedule_frames(const std::vector<FrameCost>& frames, const Schedule
       }
     }
   }
+  // Results are handed out in input order (FramePipeline): frame i is out
+  // when it and every frame before it are done. (With two pairs a frame can
+  // finish before an earlier one on the other pair.)
+  for (std::size_t i = 1; i < n; ++i) end[i] = std::max(end[i], end[i - 1]);
   run.makespan_ms = end.back();
   // The steady state: the second half of the results over the time since
   // the first half was out (the pipeline's fill left out; results of two
   // host threads come in pairs, so the span runs from the end of a group
-  // to the end of one). Short sequences: everything from the start.
-  if (n >= 4) {
+  // to the end of one). A short sequence has no steady state to speak of
+  // (one slow frame, then the frames queued behind it come out in a burst):
+  // everything from the start, fill included.
+  if (n >= kSteadyStateFrames) {
     const std::size_t h = n / 2;
     run.period_ms = (end.back() - end[h - 1]) / static_cast<double>(n - h);
   } else {

@@ -50,8 +50,10 @@ struct ScheduleShape {
 };
 
 struct ScheduleRun {
-  double makespan_ms = 0;  // first support start to last dense end
-  double period_ms = 0;    // mean time between consecutive results, second half of the frames
+  double makespan_ms = 0;  // first support start to the last result out (results leave in input order)
+  // Mean time between consecutive results over the second half of the
+  // frames; for fewer than 16 frames, the makespan over the frames.
+  double period_ms = 0;
   double fps() const { return period_ms > 0 ? 1000.0 / period_ms : 0; }
 };
 
