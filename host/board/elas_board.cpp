@@ -114,7 +114,7 @@ struct FrameRow {
 
 const char* kCsvHeader =
     "frame,name,width,height,support_points,dense_valid,support_cycles,dense_cycles,support_ms,dense_ms,prep_ms,"
-    "host_ms,pair,host_thread,support_start_ms,support_end_ms,host_start_ms,host_end_ms,dense_start_ms,dense_end_ms\n";
+    "host_ms,pair,host_thread,support_start_ms,support_end_ms,host_start_ms,host_end_ms,dense_start_ms,dense_end_ms,host_faults\n";
 
 std::string csv_row(const FrameRow& r) {
   std::ostringstream s;
@@ -127,7 +127,9 @@ std::string csv_row(const FrameRow& r) {
     s << ",,,,," << fmt_ms(r.host_ms);
   s << ',' << t.pair << ',' << t.host_thread << ',' << fmt_ms(t.support_start) << ',' << fmt_ms(t.support_end) << ','
     << fmt_ms(t.host_start) << ',' << fmt_ms(t.host_end) << ',' << fmt_ms(t.dense_start) << ',' << fmt_ms(t.dense_end)
-    << '\n';
+    << ',';
+  if (t.host_faults >= 0) s << t.host_faults;
+  s << '\n';
   return s.str();
 }
 
@@ -141,6 +143,7 @@ json row_json(const FrameRow& r) {
     j["prep_ms"] = r.hw->prep_ms;
     j["host_ms"] = r.hw->host_ms;
     j["dma_bytes"] = r.hw->stats.dma_bytes();
+    if (r.timeline.host_faults >= 0) j["host_faults"] = r.timeline.host_faults;
   } else {
     j["host_ms"] = r.host_ms;
   }

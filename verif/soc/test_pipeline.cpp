@@ -5,6 +5,10 @@
 // model that turns per-frame figures into a frame rate.
 #include <catch2/catch.hpp>
 #include <random>
+#include <future>
+#include <thread>
+
+#include <sys/resource.h>
 
 #include "elas/driver/frame_pipeline.hpp"
 #include "elas/driver/frame_rate_model.hpp"
@@ -133,6 +137,63 @@ TEST_CASE("pipeline: both buffer sets are carved before the first pass", "[soc][
   const auto out = pipelined(frames(3, 64, 40), 1, 1, &plat);
   CHECK(out.size() == 3);
   CHECK(plat.allocations() == 8);  // frame, records, grid, disp; frame.1, ...
+}
+
+namespace {
+// Page faults of the calling thread so far (-1: no count; no Catch2
+// assertion here, as it runs on other threads too).
+long thread_faults() {
+  rusage u{};
+  return getrusage(RUSAGE_THREAD, &u) == 0 ? u.ru_minflt + u.ru_majflt : -1;
+}
+}  // namespace
+
+TEST_CASE("pipeline: each host thread's scratch is grown before its first frame", "[soc][pipeline]") {
+  // The same frame's host stages, its storage prepared as the pipeline
+  // prepares it, on a thread that has never run any: what a host thread's
+  // first frame cost before the pipeline grew its scratch. The thread
+  // stays alive until the pipeline has run, so that no host thread starts
+  // on its malloc arena (whose pages it has touched already).
+  const auto input = frames(2, 320, 160);
+  long cold = -1;
+  std::promise<void> measured, pipeline_done;
+  std::thread cold_thread;
+  {
+    SimPlatform plat;
+    ElasDriver drv(plat);
+    drv.open();
+    drv.configure(hw_params(drv));
+    drv.prepare_host(input[0].left.width, input[0].left.height, 1);
+    elas::driver::FrameJob job = drv.start_support(input[0].left, input[0].right, 0);
+    drv.wait_support(job);
+    drv.finish_support(job);
+    elas::PipelineInputs in = host_inputs();
+    in.left = &input[0].left;
+    in.right = &input[0].right;
+    const PipelineParams params = drv.params();
+    cold_thread = std::thread([&, done = pipeline_done.get_future()] {
+      const long f0 = thread_faults();
+      ElasDriver::host_stages(job, in, params);
+      const long f1 = thread_faults();
+      cold = f0 >= 0 && f1 >= 0 ? f1 - f0 : -1;
+      measured.set_value();
+      done.wait();
+    });
+    measured.get_future().wait();
+  }
+  const auto out = pipelined(input, 1, 2);
+  pipeline_done.set_value();
+  cold_thread.join();
+  REQUIRE(cold >= 0);
+  REQUIRE(out.size() == 2);
+  REQUIRE(out[0].timeline.host_thread != out[1].timeline.host_thread);  // each thread's first frame
+  for (const auto& f : out) {
+    INFO(f.name << " on host thread " << f.timeline.host_thread << ": " << f.timeline.host_faults
+                << " page faults, a cold thread " << cold);
+    REQUIRE(f.timeline.host_faults >= 0);
+    // H3's and H4's scratch alone is over a hundred pages at this size.
+    CHECK(f.timeline.host_faults + 100 < cold);
+  }
 }
 
 TEST_CASE("pipeline: a pass that never completes stops the run naming it, and the pairs recover", "[soc][pipeline]") {

@@ -25,7 +25,7 @@ constexpr std::uint32_t kStatusErrors = r::STATUS_W1C_MASK & ~r::STATUS_DONE;
 constexpr int kBusyPolls = 10000;
 constexpr int kMm2sPolls = 1000;
 constexpr std::size_t kBufferAlign = 4096;
-constexpr std::size_t kMaxSpare = 2;
+constexpr std::size_t kMaxSpare = ElasDriver::kMaxSpareFrames;
 
 // Writes one byte per page, so that a frame's first access to the buffer
 // does not take the page faults (a u-dma-buf mapping has its pages
@@ -241,11 +241,13 @@ void ElasDriver::prepare_host(int width, int height, int frames) {
     if (st.records.capacity() < words) st.records = touched_vector<std::uint32_t>(words);
     if (st.kept.capacity() < words) st.kept = touched_vector<SupportPoint>(words);
   }
-  // The host stages' own scratch (kept per thread from frame to frame),
-  // grown for the most points H2 can give: this thread's first frame then
-  // runs as the later ones do.
+  prepare_host_thread(width, height);
+}
+
+void ElasDriver::prepare_host_thread(int width, int height) const {
+  if (!params_) throw HardwareError("driver: prepare_host_thread before configure");
   const HostParams& hp = params_->host;
-  const std::size_t records = words - 1;
+  const std::size_t records = max_record_words(width, height, params_->support.window) - 1;
   const std::size_t points =
       (hp.support_max_points > 0 ? static_cast<std::size_t>(hp.support_max_points)
                                  : (records + static_cast<std::size_t>(hp.subsample) - 1) / static_cast<std::size_t>(hp.subsample)) +

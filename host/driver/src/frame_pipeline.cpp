@@ -8,6 +8,8 @@
 #include <mutex>
 #include <thread>
 
+#include <sys/resource.h>
+
 namespace elas::driver {
 namespace {
 
@@ -25,6 +27,15 @@ struct Slot {
 };
 
 using Clock = std::chrono::steady_clock;
+
+// Page faults of the calling thread so far (-1 if the OS does not say).
+long thread_faults() {
+#ifdef RUSAGE_THREAD
+  rusage u{};
+  if (getrusage(RUSAGE_THREAD, &u) == 0) return u.ru_minflt + u.ru_majflt;
+#endif
+  return -1;
+}
 
 // The host threads: run a frame's host stages, then mark it (under the
 // shared mutex) and wake the hardware thread.
@@ -52,29 +63,59 @@ class HostThreads {
   }
   int busy() const { return busy_; }  // with the mutex held
   int size() const { return static_cast<int>(threads_.size()); }
+  // Every thread runs `warm` once before its next frame (call with the
+  // mutex not held). Its error is the next frame's error on that thread.
+  void warm(std::function<void()> warm) {
+    {
+      std::lock_guard<std::mutex> l(mu_);
+      warm_ = std::move(warm);
+      warmed_.assign(threads_.size(), false);
+    }
+    work_cv_.notify_all();
+  }
 
  private:
   double ms(Clock::time_point t) const { return std::chrono::duration<double, std::milli>(t - origin_).count(); }
   void work(int id) {
     std::unique_lock<std::mutex> l(mu_);
+    std::exception_ptr warm_error;
     for (;;) {
-      work_cv_.wait(l, [this] { return stop_ || !queue_.empty(); });
+      const auto cold = [&] { return warm_ && !warmed_[static_cast<std::size_t>(id)]; };
+      work_cv_.wait(l, [&] { return stop_ || !queue_.empty() || cold(); });
       if (stop_) return;  // queued frames are dropped: the run is over
+      if (cold()) {
+        const std::function<void()> warm = warm_;
+        warmed_[static_cast<std::size_t>(id)] = true;
+        l.unlock();
+        try {
+          warm();
+        } catch (...) {
+          warm_error = std::current_exception();
+        }
+        l.lock();
+        continue;
+      }
       Slot* s = queue_.front();
       queue_.pop_front();
       l.unlock();
+      const long f0 = thread_faults();
       const auto t0 = Clock::now();
-      std::exception_ptr err;
-      try {
-        ElasDriver::host_stages(s->job, s->in, params_);
-      } catch (...) {
-        err = std::current_exception();
+      std::exception_ptr err = warm_error;
+      warm_error = nullptr;
+      if (!err) {
+        try {
+          ElasDriver::host_stages(s->job, s->in, params_);
+        } catch (...) {
+          err = std::current_exception();
+        }
       }
       const auto t1 = Clock::now();
+      const long f1 = thread_faults();
       l.lock();
       s->timeline.host_start = ms(t0);
       s->timeline.host_end = ms(t1);
       s->timeline.host_thread = id;
+      s->timeline.host_faults = f0 >= 0 && f1 >= 0 ? f1 - f0 : -1;
       s->error = err;
       s->state = State::kHosted;
       --busy_;
@@ -87,6 +128,8 @@ class HostThreads {
   const PipelineParams& params_;
   Clock::time_point origin_;
   std::deque<Slot*> queue_;
+  std::function<void()> warm_;
+  std::vector<bool> warmed_;
   std::vector<std::thread> threads_;
   int busy_ = 0;
   bool stop_ = false;
@@ -173,11 +216,18 @@ void FramePipeline::run(const std::function<bool(StereoFrame&)>& next,
             } else {
               if (!reserved) {
                 // Every buffer of both sets now: a pool too small is
-                // reported before any pass starts.
+                // reported before any pass starts. The CPU-side storage of
+                // every frame a pair can have in flight, and each host
+                // thread's scratch (warmed on that thread while the first
+                // support pass runs).
+                const int w = s->frame.left.width, h = s->frame.left.height;
+                const int per_pair = static_cast<int>((window + static_cast<std::size_t>(pairs) - 1) / static_cast<std::size_t>(pairs));
                 for (ElasDriver* d : drivers_) {
-                  d->reserve(s->frame.left.width, s->frame.left.height, 2);
-                  d->prepare_host(s->frame.left.width, s->frame.left.height, 2);
+                  d->reserve(w, h, 2);
+                  d->prepare_host(w, h, per_pair);
                 }
+                const ElasDriver* d0 = drivers_.front();
+                host.warm([d0, w, h] { d0->prepare_host_thread(w, h); });
                 reserved = true;
               }
               const int set = free_set(p);

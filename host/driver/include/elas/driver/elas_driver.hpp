@@ -117,7 +117,7 @@ class ElasDriver {
   // F4 point vectors): a later start_support fills them again instead of
   // allocating, so a stream of frames touches no fresh memory (on this
   // machine's VM a first touch costs ~10-40 us per 4 KiB page, tens of ms
-  // per KITTI-size frame). Keeps at most two.
+  // per KITTI-size frame). Keeps at most kMaxSpareFrames.
   void recycle(DriverResult&& done);
 
   // Resets every DMA (DMACR.Reset), then soft-resets both cores
@@ -132,13 +132,22 @@ class ElasDriver {
   // not take its page faults.
   void reserve(int width, int height, int sets);
   // The CPU side of the same: allocates and writes the vectors of
-  // min(frames, 2) frames of width x height (frame buffer words, record
-  // stream, F4 points; taken by the next start_support calls, see
-  // recycle) and grows the calling thread's H3/H4 scratch for the most
-  // points H2 can give, so that the first frames run as the later ones
-  // do. Tens of MB for a 2048x2047 frame: call it for the frame size in
-  // use, not the cores' maxima.
+  // min(frames, kMaxSpareFrames) frames of width x height (frame buffer
+  // words, record stream, F4 points; taken by the next start_support
+  // calls, see recycle) and runs prepare_host_thread, so that the first
+  // frames run as the later ones do. About 4 MB per KITTI-size frame,
+  // tens of MB for a 2048x2047 one: call it for the frame size in use, not
+  // the cores' maxima.
   void prepare_host(int width, int height, int frames);
+  // Grows the calling thread's host-stage scratch (H3's workspace, H4's
+  // edge tables; kept per thread from frame to frame) for the most points
+  // H2 can give on a width x height frame and writes its pages.
+  // FramePipeline runs it on each host thread before its first frame.
+  void prepare_host_thread(int width, int height) const;
+  // Frames whose CPU-side storage prepare_host and recycle keep ready: a
+  // pipeline of two pairs and two host threads has at most seven frames in
+  // flight, four on one pair.
+  static constexpr int kMaxSpareFrames = 8;
   // Checks the frame, builds its frame buffer and starts the support pass
   // in buffer set `set`.
   FrameJob start_support(const ImageU8& left, const ImageU8& right, int set);
@@ -196,7 +205,7 @@ class ElasDriver {
   bool opened_ = false;
   std::optional<PipelineParams> params_;
   Buffers buf_[2];
-  std::vector<Storage> spare_;  // at most kMaxSpare
+  std::vector<Storage> spare_;  // at most kMaxSpareFrames
 };
 
 }  // namespace elas::driver

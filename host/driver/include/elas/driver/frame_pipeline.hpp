@@ -34,6 +34,11 @@ struct StereoFrame {
 struct FrameTimeline {
   double support_start = 0, support_end = 0, host_start = 0, host_end = 0, dense_start = 0, dense_end = 0;
   int pair = 0, host_thread = 0;
+  // Page faults the host thread took in the frame's host stages (minor and
+  // major; -1 where the count is not available). A pipeline grows each
+  // host thread's scratch and every frame's storage before the first pass,
+  // so after the first frame of each size this stays near zero.
+  long host_faults = -1;
 };
 
 struct PipelinedFrame {
