@@ -107,11 +107,18 @@ struct HostRun {
 const char* stage_name(const HostRun& r, int k) { return r.one_pass && k == 0 ? "H1+H2 one pass" : kHostStages[k]; }
 bool stage_shown(const HostRun& r, int k) { return !(r.one_pass && k == 1); }
 
-// H1..H4 exactly as run_pipeline calls them, one thread, each stage timed.
-// callgrind: a callgrind dump after each stage (named after it), the
+// The host stages' outputs, kept from run to run as a pipelined frame's
+// recycled storage keeps them (no allocation or page faults per frame).
+struct HostOutputs {
+  elas::GridMasks grid;
+  std::vector<elas::SupportPoint> used;
+  std::vector<elas::Triangle> tris;
+};
+
+// H1..H4 exactly as run_host_stages calls them, one thread, each stage
+// timed. callgrind: a callgrind dump after each stage (named after it), the
 // counters zeroed before H1.
-HostRun run_host(HostInput& h, const elas::PipelineParams& p, std::vector<elas::Triangle>& tris,
-                 bool callgrind = false) {
+HostRun run_host(HostInput& h, const elas::PipelineParams& p, HostOutputs& out, bool callgrind = false) {
   HostRun run;
   if (callgrind) ELAS_CALLGRIND_ZERO();
   double t0 = thread_cpu_ms();
@@ -121,18 +128,19 @@ HostRun run_host(HostInput& h, const elas::PipelineParams& p, std::vector<elas::
     run.ms[k] = t1 - t0;
     t0 = t1;
   };
-  elas::GridMasks grid;
-  std::vector<elas::SupportPoint> used;
+  elas::GridMasks& grid = out.grid;
+  std::vector<elas::SupportPoint>& used = out.used;
+  std::vector<elas::Triangle>& tris = out.tris;
   run.one_pass = elas::support_bound_applies(h.kept.size(), p.host);
   if (run.one_pass) {  // as run_host_stages: one pass
     elas::build_grid_and_subsample(h.kept, h.width, h.height, p.dense.grid_size, p.dense.disp_num, p.synth.num_disp,
                                    p.host, grid, used);
     lap(0);
   } else {
-    grid = elas::build_grid(h.kept, h.width, h.height, p.dense.grid_size, p.dense.disp_num, p.synth.num_disp,
-                            p.host.grid_diffusion);
+    elas::build_grid(h.kept, h.width, h.height, p.dense.grid_size, p.dense.disp_num, p.synth.num_disp,
+                     p.host.grid_diffusion, grid);
     lap(0);
-    used = elas::subsample(h.kept, p.host, h.width, h.height);
+    elas::subsample(h.kept, p.host, h.width, h.height, used);
   }
   if (p.host.corners) elas::add_corners(used, h.width, h.height);
   lap(1);
@@ -147,11 +155,11 @@ HostRun run_host(HostInput& h, const elas::PipelineParams& p, std::vector<elas::
 
 // Median per stage over `repeat` runs (the total: median of the per-run sums).
 HostRun median_host(HostInput& h, const elas::PipelineParams& p, int repeat) {
-  std::vector<elas::Triangle> tris;
+  HostOutputs out;
   std::vector<double> t[kNumHostStages + 1];
   HostRun last;
   for (int i = 0; i < std::max(1, repeat); ++i) {
-    last = run_host(h, p, tris);
+    last = run_host(h, p, out);
     for (int k = 0; k < kNumHostStages; ++k) t[k].push_back(last.ms[k]);
     t[kNumHostStages].push_back(last.total());
   }
@@ -285,8 +293,8 @@ int main(int argc, char** argv) {
                  l.height, disparities, hi.kept.size(), rep);
       print_host_table(median_host(hi, base, rep), out);
       if (callgrind) {  // steady state: the scratch buffers have grown in the runs above
-        std::vector<elas::Triangle> tris;
-        run_host(hi, base, tris, true);
+        HostOutputs out;
+        run_host(hi, base, out, true);
       }
       if (!dump_used.empty()) {
         std::ofstream f(dump_used);
@@ -302,7 +310,7 @@ int main(int argc, char** argv) {
     in.left = &l;
     in.right = &r;
     if (!grid_only)
-      in.triangulate = [](const std::vector<elas::SupportPoint>& pts) { return elas::delaunay_triangulate(pts); };
+      in.triangulate = [](const std::vector<elas::SupportPoint>& pts, std::vector<elas::Triangle>& out) { elas::delaunay_triangulate(pts, out); };
     const int all = static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
     fmt::print("{}x{}, D = {}, {} run(s) per column, median ms\n", l.width, l.height, disparities, rep);
     std::vector<int> thread_counts = {1};

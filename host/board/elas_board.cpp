@@ -219,7 +219,7 @@ int run(const BoardOptions& o, const elas::PipelineParams& base) {
   else if (!fs::path(o.out).parent_path().empty()) elas::make_dirs(fs::path(o.out).parent_path().string());
 
   elas::PipelineInputs tmpl;
-  tmpl.triangulate = [](const std::vector<elas::SupportPoint>& pts) { return elas::delaunay_triangulate(pts); };
+  tmpl.triangulate = [](const std::vector<elas::SupportPoint>& pts, std::vector<elas::Triangle>& out) { elas::delaunay_triangulate(pts, out); };
   std::vector<FrameRow> rows;
   std::string csv = kCsvHeader;
   Progress progress(job.sequence && !o.quiet, job.frames.size());

@@ -280,7 +280,7 @@ elas::PipelineInputs pipeline_inputs(const elas::ImageU8& left, const elas::Imag
   in.right = &right;
   in.prior_override = prior;
   // H3 triangulator
-  in.triangulate = [](const std::vector<elas::SupportPoint>& pts) { return elas::delaunay_triangulate(pts); };
+  in.triangulate = [](const std::vector<elas::SupportPoint>& pts, std::vector<elas::Triangle>& out) { elas::delaunay_triangulate(pts, out); };
   return in;
 }
 

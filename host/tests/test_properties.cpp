@@ -451,7 +451,7 @@ TEST_CASE("run_pipeline with the H2 bound: at most N points, from the kept ones,
   PipelineInputs in;
   in.left = &pr.left;
   in.right = &pr.right;
-  in.triangulate = [](const std::vector<SupportPoint>& pts) { return delaunay_triangulate(pts); };
+  in.triangulate = [](const std::vector<SupportPoint>& pts, std::vector<Triangle>& out) { delaunay_triangulate(pts, out); };
   const PipelineResult r = run_pipeline(in, p);
   REQUIRE(r.kept.size() > 2000u);
   CHECK(r.used.size() <= 300u);

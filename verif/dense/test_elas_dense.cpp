@@ -79,7 +79,7 @@ DenseFrame pipeline_frame(const ImageU8& left, const ImageU8& right, int d, int 
   PipelineInputs in;
   in.left = &left;
   in.right = &right;
-  in.triangulate = [](const std::vector<SupportPoint>& pts) { return delaunay_triangulate(pts); };
+  in.triangulate = [](const std::vector<SupportPoint>& pts, std::vector<Triangle>& out) { delaunay_triangulate(pts, out); };
   const PipelineResult res = run_pipeline(in, p);
   DenseFrame f;
   f.width = left.width;

@@ -16,8 +16,8 @@ using elas::ImageU8;
 using elas::PipelineParams;
 using elas::PipelineResult;
 
-inline std::vector<elas::Triangle> triangulate(const std::vector<elas::SupportPoint>& pts) {
-  return elas::delaunay_triangulate(pts);
+inline void triangulate(const std::vector<elas::SupportPoint>& pts, std::vector<elas::Triangle>& out) {
+  elas::delaunay_triangulate(pts, out);
 }
 
 inline PipelineResult run_ref(const ImageU8& l, const ImageU8& r, PipelineParams p) {

@@ -191,8 +191,9 @@ TEST_CASE("pipeline: each host thread's scratch is grown before its first frame"
     INFO(f.name << " on host thread " << f.timeline.host_thread << ": " << f.timeline.host_faults
                 << " page faults, a cold thread " << cold);
     REQUIRE(f.timeline.host_faults >= 0);
-    // H3's and H4's scratch alone is over a hundred pages at this size.
-    CHECK(f.timeline.host_faults + 100 < cold);
+    // The frame's storage and the thread's scratch were ready: a few pages
+    // at most where a cold thread takes a couple of hundred.
+    CHECK(f.timeline.host_faults * 10 < cold);
   }
 }
 

@@ -229,10 +229,19 @@ TEST_CASE("sim SoC: reserve() takes the buffers, prepare_host() a frame's storag
   CHECK(first.pipeline.frame.words.capacity() == 64u * 40u);
   const std::uint32_t* frame_words = first.pipeline.frame.words.data();
   const elas::SupportPoint* kept = first.pipeline.kept.data();
+  // H1..H3's outputs too: the host stages write into the frame's storage.
+  REQUIRE(!first.pipeline.used.empty());
+  REQUIRE(!first.pipeline.triangles.empty());
+  const elas::SupportPoint* used = first.pipeline.used.data();
+  const elas::Triangle* triangles = first.pipeline.triangles.data();
+  const std::uint64_t* grid = first.pipeline.grid.beats().data();
   soc.drv.recycle(std::move(first));
   const auto second = soc.run(a.left, a.right, p);
   CHECK(second.pipeline.frame.words.data() == frame_words);
   CHECK(second.pipeline.kept.data() == kept);
+  CHECK(second.pipeline.used.data() == used);
+  CHECK(second.pipeline.triangles.data() == triangles);
+  CHECK(second.pipeline.grid.beats().data() == grid);
   require_same(second.pipeline, ref);
 }
 

@@ -25,9 +25,24 @@ GridMasks::GridMasks(int width, int height, int grid_size, int num_disp)
       words_(grid_words(num_disp)),
       words_data_(static_cast<std::size_t>(cols_) * rows_ * words_, 0) {}
 
+void GridMasks::reset(int width, int height, int grid_size, int num_disp) {
+  cols_ = ceil_div(width, grid_size);
+  rows_ = ceil_div(height, grid_size);
+  grid_size_ = grid_size;
+  words_ = grid_words(num_disp);
+  words_data_.assign(static_cast<std::size_t>(cols_) * rows_ * words_, 0);
+}
+
 GridMasks build_grid(const std::vector<SupportPoint>& pts, int width, int height, int grid_size, int disp_num,
                      int num_disp, bool diffusion) {
-  GridMasks g(width, height, grid_size, num_disp);
+  GridMasks g;
+  build_grid(pts, width, height, grid_size, disp_num, num_disp, diffusion, g);
+  return g;
+}
+
+void build_grid(const std::vector<SupportPoint>& pts, int width, int height, int grid_size, int disp_num,
+                int num_disp, bool diffusion, GridMasks& g) {
+  g.reset(width, height, grid_size, num_disp);
   detail::GridWriter writer(g, width, grid_size, disp_num);
   const SupportPoint* q = pts.data();
   const std::size_t n = pts.size();
@@ -43,19 +58,19 @@ GridMasks build_grid(const std::vector<SupportPoint>& pts, int width, int height
     }
     writer.add_row(y, q + begin, q + i);
   }
-  return diffusion ? diffuse(g) : g;
+  if (diffusion) g = diffuse(g);
 }
 
 void build_grid_and_subsample(const std::vector<SupportPoint>& pts, int width, int height, int grid_size,
                               int disp_num, int num_disp, const HostParams& h, GridMasks& grid,
                               std::vector<SupportPoint>& used) {
   if (!support_bound_applies(pts.size(), h)) {  // every K-th record: nothing to share
-    grid = build_grid(pts, width, height, grid_size, disp_num, num_disp, h.grid_diffusion);
-    used = subsample(pts, h, width, height);
+    build_grid(pts, width, height, grid_size, disp_num, num_disp, h.grid_diffusion, grid);
+    subsample(pts, h, width, height, used);
     return;
   }
   const int cell = support_cell_size(h.support_max_points, width, height);
-  grid = GridMasks(width, height, grid_size, num_disp);
+  grid.reset(width, height, grid_size, num_disp);
   detail::GridWriter writer(grid, width, grid_size, disp_num);
   const SupportPoint* q = pts.data();
   const int n = static_cast<int>(pts.size());
@@ -88,15 +103,15 @@ void build_grid_and_subsample(const std::vector<SupportPoint>& pts, int width, i
     writer.add_row(y, q + begin, q + i);  // the row's points, checked
   }
   if (!ok) {
-    grid = build_grid(pts, width, height, grid_size, disp_num, num_disp, h.grid_diffusion);
-    used = subsample(pts, h, width, height);
+    build_grid(pts, width, height, grid_size, disp_num, num_disp, h.grid_diffusion, grid);
+    subsample(pts, h, width, height, used);
     return;
   }
   cells.finish(n);
   // Usually done; a frame with many split blocks takes the next sizes, as
   // subsample() does.
   for (int c = cell + 1; used.size() > static_cast<std::size_t>(h.support_max_points); ++c)
-    used = subsample_cells(pts, c, width, height);
+    subsample_cells(pts, c, width, height, used);
   if (h.grid_diffusion) grid = diffuse(grid);
 }
 

@@ -88,8 +88,8 @@ void run_host_stages(PipelineResult& r, const PipelineInputs& in, const Pipeline
                              p.host, r.grid, r.used);
     clock.lap("H1+H2 grid vectors + subsample");
   } else {
-    r.grid = build_grid(r.kept, r.width, r.height, p.dense.grid_size, p.dense.disp_num, p.synth.num_disp,
-                        p.host.grid_diffusion);
+    build_grid(r.kept, r.width, r.height, p.dense.grid_size, p.dense.disp_num, p.synth.num_disp,
+               p.host.grid_diffusion, r.grid);
     clock.lap("H1 grid vectors");
   }
 
@@ -97,10 +97,10 @@ void run_host_stages(PipelineResult& r, const PipelineInputs& in, const Pipeline
     set_prior(r.frame, *in.prior_override);
     clock.lap("H4 prior (from file)");
   } else if (triangulated) {
-    if (!one_pass) r.used = subsample(r.kept, p.host, r.width, r.height);
+    if (!one_pass) subsample(r.kept, p.host, r.width, r.height, r.used);
     if (p.host.corners) add_corners(r.used, r.width, r.height);
     if (!one_pass || p.host.corners) clock.lap(one_pass ? "H2 corners" : "H2 subsample");
-    r.triangles = in.triangulate(r.used);
+    in.triangulate(r.used, r.triangles);
     clock.lap("H3 delaunay");
     r.prior_stats = rasterize_prior(r.frame, r.used, r.triangles, p.dense.disp_num, p.host, resolve_threads(p.threads));
     clock.lap("H4 planes + prior");

@@ -14,10 +14,17 @@
 
 namespace elas {
 
-std::vector<SupportPoint> subsample(const std::vector<SupportPoint>& pts, int k) {
-  std::vector<SupportPoint> out;
+namespace {
+void every_kth(const std::vector<SupportPoint>& pts, int k, std::vector<SupportPoint>& out) {
+  out.clear();
   out.reserve(pts.size() / static_cast<std::size_t>(k) + 1);
   for (std::size_t i = 0; i < pts.size(); i += static_cast<std::size_t>(k)) out.push_back(pts[i]);
+}
+}  // namespace
+
+std::vector<SupportPoint> subsample(const std::vector<SupportPoint>& pts, int k) {
+  std::vector<SupportPoint> out;
+  every_kth(pts, k, out);
   return out;
 }
 
@@ -30,9 +37,16 @@ namespace {
 }  // namespace
 
 std::vector<SupportPoint> subsample_cells(const std::vector<SupportPoint>& pts, int cell, int width, int height) {
-  if (cell < 1) throw std::invalid_argument("subsample_cells: cell = " + std::to_string(cell) + " must be >= 1");
   std::vector<SupportPoint> out;
-  if (pts.empty()) return out;
+  subsample_cells(pts, cell, width, height, out);
+  return out;
+}
+
+void subsample_cells(const std::vector<SupportPoint>& pts, int cell, int width, int height,
+                     std::vector<SupportPoint>& out) {
+  if (cell < 1) throw std::invalid_argument("subsample_cells: cell = " + std::to_string(cell) + " must be >= 1");
+  out.clear();
+  if (pts.empty()) return;
   const int n = static_cast<int>(pts.size());
   const SupportPoint* q = pts.data();
   detail::CellSelector cells(q, pts.size(), cell, width, height, out);
@@ -52,7 +66,6 @@ std::vector<SupportPoint> subsample_cells(const std::vector<SupportPoint>& pts, 
     }
   }
   cells.finish(n);
-  return out;
 }
 
 int support_cell_size(int max_points, int width, int height) {
@@ -69,11 +82,18 @@ bool support_bound_applies(std::size_t records, const HostParams& h) {
 
 std::vector<SupportPoint> subsample(const std::vector<SupportPoint>& pts, const HostParams& h, int width,
                                     int height) {
-  if (!support_bound_applies(pts.size(), h)) return subsample(pts, h.subsample);
+  std::vector<SupportPoint> out;
+  subsample(pts, h, width, height, out);
+  return out;
+}
+
+void subsample(const std::vector<SupportPoint>& pts, const HostParams& h, int width, int height,
+               std::vector<SupportPoint>& out) {
+  if (!support_bound_applies(pts.size(), h)) return every_kth(pts, h.subsample, out);
   // Usually one pass; a frame with many split blocks takes the next size.
   for (int cell = support_cell_size(h.support_max_points, width, height);; ++cell) {
-    std::vector<SupportPoint> out = subsample_cells(pts, cell, width, height);
-    if (out.size() <= static_cast<std::size_t>(h.support_max_points)) return out;
+    subsample_cells(pts, cell, width, height, out);
+    if (out.size() <= static_cast<std::size_t>(h.support_max_points)) return;
   }
 }
 

@@ -43,6 +43,19 @@ std::vector<T> touched_vector(std::size_t n) {
   return v;
 }
 
+// What H2 can give on a frame of `records` F4 points: at most `points`
+// points (the four corners included), written into a vector that asks for
+// up to `room` (every_kth's and the block selector's reserve).
+struct H2Sizes {
+  std::size_t points, room;
+};
+H2Sizes h2_sizes(std::size_t records, const HostParams& hp) {
+  const std::size_t k = static_cast<std::size_t>(hp.subsample), n = static_cast<std::size_t>(std::max(hp.support_max_points, 0));
+  const std::size_t points = (n > 0 ? n : (records + k - 1) / k) + 4;
+  const std::size_t room = std::max(records / k + 1, n > 0 ? std::min(records, 2 * n) : 0) + 4;
+  return {points, std::max(points, room)};
+}
+
 std::string hex(std::uint32_t v) {
   char s[16];
   std::snprintf(s, sizeof s, "0x%08X", v);
@@ -231,8 +244,12 @@ void ElasDriver::reserve(int width, int height, int sets) {
 
 void ElasDriver::prepare_host(int width, int height, int frames) {
   if (!params_) throw HardwareError("driver: prepare_host before configure");
-  const std::size_t words = max_record_words(width, height, params_->support.window);
+  const PipelineParams& p = *params_;
+  const std::size_t words = max_record_words(width, height, p.support.window);
   const std::size_t px = static_cast<std::size_t>(width) * height;
+  const H2Sizes h2 = h2_sizes(words - 1, p.host);
+  const std::size_t grid = static_cast<std::size_t>(ceil_div(width, p.dense.grid_size)) *
+                           ceil_div(height, p.dense.grid_size) * grid_words(p.synth.num_disp);
   for (std::size_t s = 0; s < static_cast<std::size_t>(std::max(frames, 0)); ++s) {
     if (s >= kMaxSpare) break;
     if (s >= spare_.size()) spare_.emplace_back();
@@ -240,6 +257,9 @@ void ElasDriver::prepare_host(int width, int height, int frames) {
     if (st.frame_words.capacity() < px) st.frame_words = touched_vector<std::uint32_t>(px);
     if (st.records.capacity() < words) st.records = touched_vector<std::uint32_t>(words);
     if (st.kept.capacity() < words) st.kept = touched_vector<SupportPoint>(words);
+    if (st.used.capacity() < h2.room) st.used = touched_vector<SupportPoint>(h2.room);
+    if (st.triangles.capacity() < 2 * h2.points) st.triangles = touched_vector<Triangle>(2 * h2.points);
+    if (st.grid.capacity() < grid) st.grid = touched_vector<std::uint64_t>(grid);
   }
   prepare_host_thread(width, height);
 }
@@ -247,11 +267,7 @@ void ElasDriver::prepare_host(int width, int height, int frames) {
 void ElasDriver::prepare_host_thread(int width, int height) const {
   if (!params_) throw HardwareError("driver: prepare_host_thread before configure");
   const HostParams& hp = params_->host;
-  const std::size_t records = max_record_words(width, height, params_->support.window) - 1;
-  const std::size_t points =
-      (hp.support_max_points > 0 ? static_cast<std::size_t>(hp.support_max_points)
-                                 : (records + static_cast<std::size_t>(hp.subsample) - 1) / static_cast<std::size_t>(hp.subsample)) +
-      4;  // corners
+  const std::size_t points = h2_sizes(max_record_words(width, height, params_->support.window) - 1, hp).points;
   delaunay_reserve(points, width, height);
   prior_reserve(height, 2 * points);
 }
@@ -259,7 +275,8 @@ void ElasDriver::prepare_host_thread(int width, int height) const {
 void ElasDriver::recycle(DriverResult&& done) {
   if (spare_.size() >= kMaxSpare) return;
   PipelineResult& r = done.pipeline;
-  spare_.push_back({std::move(r.frame.words), std::move(r.records), std::move(r.kept)});
+  spare_.push_back({std::move(r.frame.words), std::move(r.records), std::move(r.kept), std::move(r.used),
+                    std::move(r.triangles), std::move(r.grid.beats())});
 }
 
 const PipelineParams& ElasDriver::params() const {
@@ -350,6 +367,9 @@ FrameJob ElasDriver::start_support(const ImageU8& left, const ImageU8& right, in
     res.frame.words = std::move(st.frame_words);
     res.records = std::move(st.records);
     res.kept = std::move(st.kept);
+    res.used = std::move(st.used);
+    res.triangles = std::move(st.triangles);
+    res.grid.beats() = std::move(st.grid);
     spare_.pop_back();
   }
   make_frame_buffer(left, right, res.frame);

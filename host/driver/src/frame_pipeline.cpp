@@ -179,7 +179,13 @@ void FramePipeline::run(const std::function<bool(StereoFrame&)>& next,
   };
 
   try {
-    HostThreads host(options_.host_threads, mu, changed, params, origin);
+    // Each frame's host stages on its host thread alone: the host threads
+    // are the cores, so H4 is not split by rows as well (that would start
+    // threads every frame, each with cold scratch). The results are the
+    // same for any split.
+    PipelineParams host_params = params;
+    host_params.threads = 1;
+    HostThreads host(options_.host_threads, mu, changed, host_params, origin);
     try {
       for (;;) {
         bool progress = true;

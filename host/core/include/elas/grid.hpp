@@ -14,6 +14,9 @@ class GridMasks {
   GridMasks() = default;
   // num_disp: the synthesis D (sets the words per cell).
   GridMasks(int width, int height, int grid_size, int num_disp);
+  // The same masks, all clear, in this object's storage (its capacity is
+  // kept: no allocation once it has grown).
+  void reset(int width, int height, int grid_size, int num_disp);
 
   int cols() const { return cols_; }
   int rows() const { return rows_; }
@@ -41,6 +44,9 @@ class GridMasks {
 // optional 3x3 OR diffusion.
 GridMasks build_grid(const std::vector<SupportPoint>& pts, int width, int height, int grid_size, int disp_num,
                      int num_disp, bool diffusion);
+// The same into `grid` (its storage reused).
+void build_grid(const std::vector<SupportPoint>& pts, int width, int height, int grid_size, int disp_num,
+                int num_disp, bool diffusion, GridMasks& grid);
 GridMasks diffuse(const GridMasks& g);
 
 // H1 and H2 together: grid = build_grid(pts, ..., h.grid_diffusion) and

@@ -15,9 +15,11 @@
 
 namespace elas {
 
-// H3: points -> triangles (indices into the points). Empty when there is
-// no triangulation (fewer than 3 points, all collinear).
-using Triangulator = std::function<std::vector<Triangle>(const std::vector<SupportPoint>&)>;
+// H3: points -> triangles (indices into the points), written into the
+// second argument (replaced; its capacity reused, so that a recycled
+// result allocates nothing). Empty when there is no triangulation (fewer
+// than 3 points, all collinear).
+using Triangulator = std::function<void(const std::vector<SupportPoint>&, std::vector<Triangle>&)>;
 
 struct StageTime {
   std::string name;

@@ -24,6 +24,9 @@ std::vector<SupportPoint> subsample(const std::vector<SupportPoint>& pts, int k)
 // input out of raster order.
 constexpr int kSupportCellRange = 2;
 std::vector<SupportPoint> subsample_cells(const std::vector<SupportPoint>& pts, int cell, int width, int height);
+// The same into `out` (replaced; its capacity reused; not pts itself).
+void subsample_cells(const std::vector<SupportPoint>& pts, int cell, int width, int height,
+                     std::vector<SupportPoint>& out);
 // The smallest block size with at most max_points (>= 1) blocks.
 int support_cell_size(int max_points, int width, int height);
 // Whether H2's bound changes anything for a frame of `records` F4 points:
@@ -35,6 +38,9 @@ bool support_bound_applies(std::size_t records, const HostParams& h);
 // from support_cell_size(N, ...) up, that keeps at most N points (usually
 // the first).
 std::vector<SupportPoint> subsample(const std::vector<SupportPoint>& pts, const HostParams& h, int width, int height);
+// The same into `out` (replaced; its capacity reused; not pts itself).
+void subsample(const std::vector<SupportPoint>& pts, const HostParams& h, int width, int height,
+               std::vector<SupportPoint>& out);
 
 // Appends (0,0), (W-1,0), (0,H-1), (W-1,H-1) with the disparity of the
 // nearest point (squared distance, ties: first in order). No points: no corners.

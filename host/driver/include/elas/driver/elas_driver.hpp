@@ -113,11 +113,12 @@ class ElasDriver {
   // clean. `in.left`, `in.right` and `in.triangulate` as for run_pipeline.
   DriverResult run_frame(const PipelineInputs& in);
 
-  // Hands a finished frame's storage back (its frame buffer, record and
-  // F4 point vectors): a later start_support fills them again instead of
-  // allocating, so a stream of frames touches no fresh memory (on this
-  // machine's VM a first touch costs ~10-40 us per 4 KiB page, tens of ms
-  // per KITTI-size frame). Keeps at most kMaxSpareFrames.
+  // Hands a finished frame's storage back (its frame buffer, record
+  // stream, F4 and H2 points, triangles and grid masks): a later
+  // start_support fills them again instead of allocating, so a stream of
+  // frames touches no fresh memory (on this machine's VM a first touch
+  // costs ~10-40 us per 4 KiB page, tens of ms per KITTI-size frame). Keeps
+  // at most kMaxSpareFrames.
   void recycle(DriverResult&& done);
 
   // Resets every DMA (DMACR.Reset), then soft-resets both cores
@@ -133,8 +134,9 @@ class ElasDriver {
   void reserve(int width, int height, int sets);
   // The CPU side of the same: allocates and writes the vectors of
   // min(frames, kMaxSpareFrames) frames of width x height (frame buffer
-  // words, record stream, F4 points; taken by the next start_support
-  // calls, see recycle) and runs prepare_host_thread, so that the first
+  // words, record stream, F4 and H2 points, triangles, grid masks; taken by
+  // the next start_support calls, which the host stages then write into;
+  // see recycle) and runs prepare_host_thread, so that the first
   // frames run as the later ones do. About 4 MB per KITTI-size frame,
   // tens of MB for a 2048x2047 one: call it for the frame size in use, not
   // the cores' maxima.
@@ -181,7 +183,9 @@ class ElasDriver {
   // A frame's CPU-side vectors kept for reuse (recycle).
   struct Storage {
     std::vector<std::uint32_t> frame_words, records;
-    std::vector<SupportPoint> kept;
+    std::vector<SupportPoint> kept, used;
+    std::vector<Triangle> triangles;
+    std::vector<std::uint64_t> grid;  // GridMasks::beats
   };
   CoreInfo read_info(const std::string& device, std::uint32_t expected_id);
   void check_frame(int width, int height) const;
