@@ -11,6 +11,14 @@
 // dense pass in flight use different sets); host stages need none, so two
 // sets suffice for any number of host threads. Results come out in input
 // order and equal run_frame's, frame by frame.
+//
+// Before the first pass the pipeline carves both buffer sets of every
+// pair, prepares the CPU-side storage of every frame a pair can have in
+// flight (ElasDriver::prepare_host) and grows each host thread's scratch
+// on that thread (prepare_host_thread), so that no frame's host stages
+// take page faults. Each frame's host stages run on its host thread alone
+// (PipelineParams::threads is taken as 1 there: the host threads are the
+// cores).
 #pragma once
 
 #include <cstddef>
