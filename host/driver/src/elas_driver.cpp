@@ -370,6 +370,10 @@ FrameJob ElasDriver::start_support(const ImageU8& left, const ImageU8& right, in
     res.used = std::move(st.used);
     res.triangles = std::move(st.triangles);
     res.grid.beats() = std::move(st.grid);
+    // Only their capacity is reused: the host stages fill them.
+    res.used.clear();
+    res.triangles.clear();
+    res.grid.beats().clear();
     spare_.pop_back();
   }
   make_frame_buffer(left, right, res.frame);
