@@ -120,6 +120,10 @@ struct HostOutputs {
 // counters zeroed before H1.
 HostRun run_host(HostInput& h, const elas::PipelineParams& p, HostOutputs& out, bool callgrind = false) {
   HostRun run;
+  // In the pipeline H4 gets a frame buffer just built by make_frame_buffer,
+  // whose prior bytes are zero, and does not clear them
+  // (PriorInit::kAlreadyClear); this clear stands for that and is not timed.
+  h.frame.clear_prior();
   if (callgrind) ELAS_CALLGRIND_ZERO();
   double t0 = thread_cpu_ms();
   const auto lap = [&](int k) {
@@ -146,7 +150,7 @@ HostRun run_host(HostInput& h, const elas::PipelineParams& p, HostOutputs& out, 
   lap(1);
   elas::delaunay_triangulate(used, tris);
   lap(2);
-  elas::rasterize_prior(h.frame, used, tris, p.dense.disp_num, p.host);
+  elas::rasterize_prior(h.frame, used, tris, p.dense.disp_num, p.host, 1, elas::PriorInit::kAlreadyClear);
   lap(3);
   run.used = used.size();
   run.triangles = tris.size();

@@ -549,6 +549,41 @@ TEST_CASE("rasterize_prior in bands of rows on 2..5 threads equals one thread", 
   }
 }
 
+TEST_CASE("PriorInit::kAlreadyClear on a cleared frame equals kClearFirst on a dirty one, on 1 and 3 threads", "[prior]") {
+  std::mt19937 rng(53);
+  for (int iter = 0; iter < 8; ++iter) {
+    const int w = 40 + static_cast<int>(rng() % 300), h = 20 + static_cast<int>(rng() % 200);
+    std::vector<SupportPoint> pts;
+    const int n = 3 + static_cast<int>(rng() % 1500);
+    for (int i = 0; i < n; ++i)  // some beyond the frame, some d out of range, steep planes among them
+      pts.push_back({static_cast<int>(rng() % (w + 10)), static_cast<int>(rng() % (h + 10)), static_cast<int>(rng() % 80)});
+    const auto tris = delaunay_triangulate(pts);
+    const HostParams hp;
+    FrameBuffer dirty = blank_frame(w, h);
+    for (auto& word : dirty.words) word = rng();
+    FrameBuffer clean = dirty;
+    clean.clear_prior();
+    for (const int threads : {1, 3}) {
+      FrameBuffer a = dirty, b = clean;
+      const PriorStats sa = rasterize_prior(a, pts, tris, 64, hp, threads, PriorInit::kClearFirst);
+      const PriorStats sb = rasterize_prior(b, pts, tris, 64, hp, threads, PriorInit::kAlreadyClear);
+      REQUIRE(a.words == b.words);  // pixel bytes kept, prior bytes the same (NONE outside every valid plane)
+      CHECK(sa.pixels == sb.pixels);
+      CHECK(sa.valid_planes == sb.valid_planes);
+    }
+    // kAlreadyClear trusts its caller: on a dirty frame it writes exactly
+    // the pixels of valid planes and leaves every other word as it was.
+    FrameBuffer stale = dirty;
+    rasterize_prior(stale, pts, tris, 64, hp, 1, PriorInit::kAlreadyClear);
+    FrameBuffer fresh = dirty;
+    rasterize_prior(fresh, pts, tris, 64, hp, 1, PriorInit::kClearFirst);
+    std::size_t mismatches = 0;
+    for (std::size_t i = 0; i < fresh.words.size(); ++i)
+      mismatches += stale.words[i] != ((fresh.words[i] >> 16) == 0 ? dirty.words[i] : fresh.words[i]);
+    CHECK(mismatches == 0);
+  }
+}
+
 TEST_CASE("triangle soups: slivers, degenerate, edge-sharing and large triangles equal the per-pixel rule", "[prior]") {
   // Not Delaunay output: single triangles, quads split along a diagonal and
   // fans around a vertex, in either vertex order, each rasterized alone and

@@ -63,7 +63,7 @@ PipelineResult run_pipeline(const PipelineInputs& in, const PipelineParams& p) {
   r.records = pack_records(r.kept);
   clock.lap("F4 records");
 
-  run_host_stages(r, in, p);
+  run_host_stages(r, in, p, PriorInit::kAlreadyClear);  // r.frame: built above
   clock.restart();
 
   // F5
@@ -75,7 +75,7 @@ PipelineResult run_pipeline(const PipelineInputs& in, const PipelineParams& p) {
   return r;
 }
 
-void run_host_stages(PipelineResult& r, const PipelineInputs& in, const PipelineParams& p) {
+void run_host_stages(PipelineResult& r, const PipelineInputs& in, const PipelineParams& p, PriorInit init) {
   StageClock clock(r.stages);
   r.used.clear();
   r.triangles.clear();
@@ -102,9 +102,10 @@ void run_host_stages(PipelineResult& r, const PipelineInputs& in, const Pipeline
     if (!one_pass || p.host.corners) clock.lap(one_pass ? "H2 corners" : "H2 subsample");
     in.triangulate(r.used, r.triangles);
     clock.lap("H3 delaunay");
-    r.prior_stats = rasterize_prior(r.frame, r.used, r.triangles, p.dense.disp_num, p.host, resolve_threads(p.threads));
+    r.prior_stats =
+        rasterize_prior(r.frame, r.used, r.triangles, p.dense.disp_num, p.host, resolve_threads(p.threads), init);
     clock.lap("H4 planes + prior");
-  } else {
+  } else if (init == PriorInit::kClearFirst) {
     r.frame.clear_prior();
   }
 }

@@ -538,7 +538,7 @@ void prior_reserve(int height, std::size_t triangles) {
 }
 
 PriorStats rasterize_prior(FrameBuffer& fb, const std::vector<SupportPoint>& pts, const std::vector<Triangle>& tris,
-                           int disp_num, const HostParams& h, int threads) {
+                           int disp_num, const HostParams& h, int threads, PriorInit init) {
   PriorStats st;
   st.triangles = static_cast<int>(tris.size());
   const std::int64_t dmax = disp_num - 1;
@@ -574,7 +574,8 @@ PriorStats rasterize_prior(FrameBuffer& fb, const std::vector<SupportPoint>& pts
   const auto band = [&](int y0, int y1, PriorStats& bs) {
     std::uint32_t* rows = fb.words.data() + fb.idx(0, y0);
     const std::size_t words = static_cast<std::size_t>(y1 - y0) * static_cast<std::size_t>(fb.width);
-    for (std::size_t i = 0; i < words; ++i) rows[i] &= 0x0000FFFFu;
+    if (init == PriorInit::kClearFirst)
+      for (std::size_t i = 0; i < words; ++i) rows[i] &= 0x0000FFFFu;
     const int last_row = std::max(fb.height - 1, 0);
     const bool banded = y0 > 0 || y1 < fb.height;
     for (const int ti : sorted) {

@@ -446,7 +446,9 @@ void ElasDriver::host_stages(FrameJob& job, const PipelineInputs& in, const Pipe
   unpack_records(res.records, res.width, res.height, res.kept);
   res.stages.push_back({"F4 records (unpack)",
                         std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count()});
-  run_host_stages(res, in, p);
+  // res.frame is the frame buffer start_support built for this frame
+  // (make_frame_buffer: every prior byte zero).
+  run_host_stages(res, in, p, PriorInit::kAlreadyClear);
 }
 
 void ElasDriver::start_dense(FrameJob& job, int set) {

@@ -57,7 +57,11 @@ PipelineResult run_pipeline(const PipelineInputs& in, const PipelineParams& p);
 // r.prior_stats, writes the prior bytes of r.frame and appends the stage
 // times to r.stages. The reference model and the driver both call it, so
 // the accelerated pipeline runs exactly the model's host code.
-void run_host_stages(PipelineResult& r, const PipelineInputs& in, const PipelineParams& p);
+// kAlreadyClear: r.frame is as make_frame_buffer left it (both callers:
+// the frame buffer of this frame, built just before), so H4 does not clear
+// its prior bytes again.
+void run_host_stages(PipelineResult& r, const PipelineInputs& in, const PipelineParams& p,
+                     PriorInit init = PriorInit::kClearFirst);
 
 // Number of hardware threads for threads = 0.
 int resolve_threads(int threads);

@@ -70,13 +70,21 @@ struct PriorStats {
   long long pixels = 0;  // pixels given a prior
 };
 
-// Rasterizes every triangle's plane into the frame buffer's prior bytes
-// (clearing them first). Pixels in no triangle, or of an invalid plane, are
-// NONE.
+// Whether rasterize_prior clears the prior bytes before writing the
+// planes, or the caller guarantees they are clear already (a frame buffer
+// just built by make_frame_buffer, which writes every word with its prior
+// half zero): a pass over the whole frame less, 1.4 MB read and written for
+// a KITTI-size frame.
+enum class PriorInit { kClearFirst, kAlreadyClear };
+
+// Rasterizes every triangle's plane into the frame buffer's prior bytes.
+// Pixels in no triangle, or of an invalid plane, are NONE (with
+// kAlreadyClear: keep the zero they had).
 // threads > 1 splits the frame into bands of rows, one per thread (the
 // result does not depend on it).
 PriorStats rasterize_prior(FrameBuffer& fb, const std::vector<SupportPoint>& pts,
-                           const std::vector<Triangle>& tris, int disp_num, const HostParams& h, int threads = 1);
+                           const std::vector<Triangle>& tris, int disp_num, const HostParams& h, int threads = 1,
+                           PriorInit init = PriorInit::kClearFirst);
 // Grows the calling thread's scratch memory of rasterize_prior for frames
 // of up to `height` rows and `triangles` triangles and writes its pages
 // (ElasDriver::reserve: no page faults in a first frame).
