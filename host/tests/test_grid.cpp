@@ -3,6 +3,7 @@
 #include <catch2/catch.hpp>
 
 #include <algorithm>
+#include <array>
 #include <random>
 #include <stdexcept>
 #include <vector>
@@ -153,4 +154,38 @@ TEST_CASE("build_grid rejects a point outside the frame or d outside 0..255", "[
   CHECK_THROWS_AS(build_grid({{20, 3, 5}}, 20, 20, 4, 64, 64, false), std::invalid_argument);
   CHECK_THROWS_AS(build_grid({{3, -1, 5}}, 20, 20, 4, 64, 64, false), std::invalid_argument);
   CHECK_THROWS_AS(build_grid({{3, 3, 256}}, 20, 20, 4, 64, 256, false), std::invalid_argument);
+}
+
+TEST_CASE("build_grid with runs of points in one cell, after grid_reserve and after a larger frame", "[grid]") {
+  // H1 spreads the points of a row over several copies of the grid and ORs
+  // them at the end: every point of a long run in one cell must still set
+  // its bits, and a smaller frame after a larger one must not see the
+  // larger frame's bits.
+  std::mt19937 rng(31);
+  const auto literal = [](const std::vector<SupportPoint>& pts, int w, int h, int gs, int disp_num, int num_disp) {
+    GridMasks ref(w, h, gs, num_disp);
+    for (const auto& p : pts)
+      for (int d = p.d - 1; d <= p.d + 1; ++d)
+        if (d >= 0 && d <= disp_num - 1) ref.set(p.x / gs, p.y / gs, d);
+    return ref;
+  };
+  grid_reserve(0, 0, 1, 16);
+  grid_reserve(2000, 1000, 4, 256);
+  CHECK_THROWS_AS(grid_reserve(100, 100, 0, 64), std::invalid_argument);
+  for (const auto& [w, h, gs, num_disp] :
+       {std::array<int, 4>{1242, 375, 20, 128}, {40, 30, 8, 64}, {300, 200, 4, 256}, {17, 9, 20, 16}}) {
+    std::vector<SupportPoint> pts;
+    for (int y = 0; y < h; ++y)
+      for (int x = 0; x < w; ++x)
+        if (rng() % 3 == 0) pts.push_back({x, y, static_cast<int>(rng() % static_cast<unsigned>(num_disp))});
+    INFO(w << "x" << h << " G " << gs << " D " << num_disp << ", " << pts.size() << " points");
+    CHECK(build_grid(pts, w, h, gs, num_disp, num_disp, false) == literal(pts, w, h, gs, num_disp, num_disp));
+    // One point per cell and row only (no run), and a single point.
+    std::vector<SupportPoint> sparse;
+    for (const auto& p : pts)
+      if (p.x % gs == 0) sparse.push_back(p);
+    CHECK(build_grid(sparse, w, h, gs, num_disp, num_disp, false) == literal(sparse, w, h, gs, num_disp, num_disp));
+    const std::vector<SupportPoint> one{{w - 1, h - 1, num_disp / 2}};
+    CHECK(build_grid(one, w, h, gs, num_disp, num_disp, false) == literal(one, w, h, gs, num_disp, num_disp));
+  }
 }

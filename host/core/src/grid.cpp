@@ -25,6 +25,16 @@ GridMasks::GridMasks(int width, int height, int grid_size, int num_disp)
       words_(grid_words(num_disp)),
       words_data_(static_cast<std::size_t>(cols_) * rows_ * words_, 0) {}
 
+void grid_reserve(int width, int height, int grid_size, int num_disp) {
+  if (grid_size < 1) throw std::invalid_argument("grid_reserve: grid size " + std::to_string(grid_size) + " must be >= 1");
+  detail::GridScratch& s = detail::grid_scratch();
+  const std::size_t words = static_cast<std::size_t>(ceil_div(std::max(width, 0), grid_size)) *
+                            static_cast<std::size_t>(ceil_div(std::max(height, 0), grid_size)) * grid_words(num_disp);
+  const std::size_t copies = (detail::GridWriter::kCopies - 1) * words;
+  if (s.copies.size() < copies) s.copies.resize(copies);
+  if (s.col_offset.size() < static_cast<std::size_t>(std::max(width, 0))) s.col_offset.resize(static_cast<std::size_t>(width));
+}
+
 void GridMasks::reset(int width, int height, int grid_size, int num_disp) {
   cols_ = ceil_div(width, grid_size);
   rows_ = ceil_div(height, grid_size);
@@ -58,6 +68,7 @@ void build_grid(const std::vector<SupportPoint>& pts, int width, int height, int
     }
     writer.add_row(y, q + begin, q + i);
   }
+  writer.finish();
   if (diffusion) g = diffuse(g);
 }
 
@@ -107,6 +118,7 @@ void build_grid_and_subsample(const std::vector<SupportPoint>& pts, int width, i
     subsample(pts, h, width, height, used);
     return;
   }
+  writer.finish();
   cells.finish(n);
   // Usually done; a frame with many split blocks takes the next sizes, as
   // subsample() does.

@@ -25,23 +25,44 @@ inline void quotient_table(std::vector<int>& t, int n, int cell) {
   }
 }
 
+// GridWriter's buffers, kept per thread (grid_reserve grows them before a
+// first frame): no allocation or page faults per frame.
+struct GridScratch {
+  std::vector<int> col_offset;
+  std::vector<std::uint64_t> copies;  // GridWriter::kCopies - 1 grids
+};
+inline GridScratch& grid_scratch() {
+  static thread_local GridScratch s;
+  return s;
+}
+
 // H1: bits d-1, d, d+1 (clamped) of each point's cell, fed the points of
-// one image row at a time. The caller checks 0 <= y < height,
-// 0 <= x < width and 0 <= d <= 255.
+// one image row at a time; finish() after the last row. The caller checks
+// 0 <= y < height, 0 <= x < width and 0 <= d <= 255.
 class GridWriter {
  public:
   static constexpr int kMaxWords = 4;  // grid_words(256)
+  // The points of a row go round kCopies copies of the grid, ORed into
+  // the grid by finish(): consecutive points mostly share a cell, and one
+  // copy would make each point's read-modify-write wait for the previous
+  // point's store. H1 + H2 one pass, synthetic 1242x375 / Aloe half at
+  // --max-points 12600: 1 copy 0.93 / 0.75 ms, 2 copies 0.81 / 0.69,
+  // 4 copies 0.80 / 0.67.
+  static constexpr int kCopies = 4;
 
   GridWriter(GridMasks& g, int width, int grid_size, int disp_num)
       : data_(g.beats().data()), row_words_(static_cast<std::size_t>(g.cols()) * g.words_per_cell()),
-        words_(g.words_per_cell()), grid_size_(grid_size) {
+        grid_words_(g.beats().size()), words_(g.words_per_cell()), grid_size_(grid_size) {
+    GridScratch& s = grid_scratch();
+    s.copies.assign((kCopies - 1) * grid_words_, 0);
+    copy_[0] = data_;
+    for (int c = 1; c < kCopies; ++c) copy_[c] = s.copies.data() + (c - 1) * grid_words_;
     // Per column, the offset of its cell within a row of cells (no division
     // per point); per disparity, the bits d-1, d, d+1 (clamped) as a
     // cell-sized mask (words past the cell's are zero).
-    static thread_local std::vector<int> col_offset;  // kept: no allocation per frame
-    col_offset.resize(static_cast<std::size_t>(std::max(width, 0)));
-    for (int x = 0; x < width; ++x) col_offset[x] = x / grid_size * words_;
-    col_offset_ = col_offset.data();
+    s.col_offset.resize(static_cast<std::size_t>(std::max(width, 0)));
+    for (int x = 0; x < width; ++x) s.col_offset[x] = x / grid_size * words_;
+    col_offset_ = s.col_offset.data();
     for (int d = 0; d < 256; ++d) {
       for (int w = 0; w < kMaxWords; ++w) mask_[d][w] = 0;
       // (Bits past 255 cannot be set: no cell has them, and records carry d <= 255.)
@@ -51,12 +72,14 @@ class GridWriter {
   }
 
   // The points [p, end) of image row y: each point ORs its mask into its
-  // cell, every word of it, with no branch. (Measured, synthetic 1242x375 /
-  // Aloe half: a test that skips repeated disparities, 0.70 / 0.78 ms,
-  // mispredicts on real scenes; ORing a cell's run of points in registers,
-  // 0.70 / 0.54 ms, mispredicts at each run's end; this, 0.53 / 0.33 ms.)
+  // cell (in copy k mod kCopies for the row's k-th point), every word of
+  // it, with no branch. (Measured with one copy, H1 alone, synthetic
+  // 1242x375 / Aloe half: a test that skips repeated disparities, 0.70 /
+  // 0.78 ms, mispredicts on real scenes; ORing a cell's run of points in
+  // registers, 0.70 / 0.54 ms, mispredicts at each run's end; this, 0.53 /
+  // 0.33 ms.)
   void add_row(int y, const SupportPoint* p, const SupportPoint* end) {
-    std::uint64_t* row = data_ + static_cast<std::size_t>(y / grid_size_) * row_words_;
+    const std::size_t row = static_cast<std::size_t>(y / grid_size_) * row_words_;
     switch (words_) {
       case 1: return add_words<1>(row, p, end);
       case 2: return add_words<2>(row, p, end);
@@ -64,20 +87,34 @@ class GridWriter {
       default: return add_words<4>(row, p, end);
     }
   }
+  // The copies into the grid.
+  void finish() {
+    for (int c = 1; c < kCopies; ++c)
+      for (std::size_t i = 0; i < grid_words_; ++i) data_[i] |= copy_[c][i];
+  }
 
  private:
   template <int Words>
-  void add_words(std::uint64_t* row, const SupportPoint* p, const SupportPoint* end) {
-    for (; p != end; ++p) {
-      std::uint64_t* cell = row + col_offset_[p->x];
+  void add_words(std::size_t row, const SupportPoint* p, const SupportPoint* end) {
+    std::uint64_t* base[kCopies];
+    for (int c = 0; c < kCopies; ++c) base[c] = copy_[c] + row;
+    for (; end - p >= kCopies; p += kCopies)
+      for (int c = 0; c < kCopies; ++c) {
+        std::uint64_t* cell = base[c] + col_offset_[p[c].x];
+        const std::uint64_t* m = mask_[p[c].d];
+        for (int w = 0; w < Words; ++w) cell[w] |= m[w];
+      }
+    for (int c = 0; p != end; ++p, ++c) {
+      std::uint64_t* cell = base[c] + col_offset_[p->x];
       const std::uint64_t* m = mask_[p->d];
       for (int w = 0; w < Words; ++w) cell[w] |= m[w];
     }
   }
 
   std::uint64_t* data_;
-  std::size_t row_words_;
+  std::size_t row_words_, grid_words_;
   int words_, grid_size_;
+  std::uint64_t* copy_[kCopies];
   const int* col_offset_ = nullptr;
   std::uint64_t mask_[256][kMaxWords];
 };

@@ -8,6 +8,7 @@
 
 #include "elas/delaunay.hpp"
 #include "elas/frame.hpp"
+#include "elas/grid.hpp"
 #include "elas/prior.hpp"
 #include "elas/records.hpp"
 #include "elas/regmap_generated.hpp"
@@ -270,6 +271,7 @@ void ElasDriver::prepare_host_thread(int width, int height) const {
   const std::size_t points = h2_sizes(max_record_words(width, height, params_->support.window) - 1, hp).points;
   delaunay_reserve(points, width, height);
   prior_reserve(height, 2 * points);
+  grid_reserve(width, height, params_->dense.grid_size, params_->synth.num_disp);
 }
 
 void ElasDriver::recycle(DriverResult&& done) {

@@ -48,6 +48,11 @@ GridMasks build_grid(const std::vector<SupportPoint>& pts, int width, int height
 void build_grid(const std::vector<SupportPoint>& pts, int width, int height, int grid_size, int disp_num,
                 int num_disp, bool diffusion, GridMasks& grid);
 GridMasks diffuse(const GridMasks& g);
+// Grows the calling thread's scratch memory of build_grid and
+// build_grid_and_subsample for frames of up to width x height pixels at
+// this grid size and D, and writes its pages (ElasDriver::prepare_host_thread:
+// no page faults in a first frame).
+void grid_reserve(int width, int height, int grid_size, int num_disp);
 
 // H1 and H2 together: grid = build_grid(pts, ..., h.grid_diffusion) and
 // used = subsample(pts, h, width, height), the same results. When H2's
