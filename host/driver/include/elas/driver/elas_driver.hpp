@@ -141,9 +141,10 @@ class ElasDriver {
   // tens of MB for a 2048x2047 one: call it for the frame size in use, not
   // the cores' maxima.
   void prepare_host(int width, int height, int frames);
-  // Grows the calling thread's host-stage scratch (H3's workspace, H4's
-  // edge tables; kept per thread from frame to frame) for the most points
-  // H2 can give on a width x height frame and writes its pages.
+  // Grows the calling thread's host-stage scratch (H1's grid copies, H3's
+  // workspace, H4's edge tables; kept per thread from frame to frame) for
+  // the most points H2 can give on a width x height frame and writes its
+  // pages.
   // FramePipeline runs it on each host thread before its first frame.
   void prepare_host_thread(int width, int height) const;
   // Frames whose CPU-side storage prepare_host and recycle keep ready: a
