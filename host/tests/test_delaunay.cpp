@@ -511,13 +511,14 @@ TEST_CASE("delaunay_reserve and prior_reserve change no result", "[delaunay][pri
 // The triangulation is fixed among the cocircular ties by the algorithm's
 // merge order and strict tests; the prior, the dense output and their
 // recorded hashes (cli/v2_outputs.sha256) depend on that choice (SPEC §8
-// allows any, so long as it is deterministic). The hashes below are those of
-// the implementation at commit 51eedcb (before the 2026-12-21 speed work),
-// computed on the same sets: a faster H3 must give the same triangles, in
-// the same order. A change of the tie choice changes both (checked when the
-// hashes were recorded: taking the right candidate on a cocircular tie
-// gives 0x4D50BF7C12279E5B / 0x1D08190C12C3BEDB).
-TEST_CASE("the same triangles, in the same order, as before the 2026-12-21 speed work", "[delaunay]") {
+// allows any, so long as it is deterministic). The hashes below were
+// recorded on 2026-12-25, when the cell tree's leaves became adaptive (at
+// most kLeafPoints points): a faster H3 must give the same triangles, in the
+// same order. A change of the merge order changes both: the uniform cells
+// before it gave 0x123EBDFF1F244B48 / 0x212E353F004CC398 (the same code
+// with kPointsPerCell 8 and kLeafPoints 1 still does), and taking the right
+// candidate on a cocircular tie gave 0x4D50BF7C12279E5B / 0x1D08190C12C3BEDB.
+TEST_CASE("the same triangles, in the same order, as recorded with the adaptive leaves", "[delaunay]") {
   const auto sets = golden_sets();
   std::size_t points = 0;
   for (const auto& pts : sets) {
@@ -528,6 +529,6 @@ TEST_CASE("the same triangles, in the same order, as before the 2026-12-21 speed
   CHECK(sets.size() == 618);
   CHECK(points == 112105);
   const auto [ordered, as_set] = golden_hashes(sets);
-  CHECK(as_set == 0x123EBDFF1F244B48ull);
-  CHECK(ordered == 0x212E353F004CC398ull);
+  CHECK(as_set == 0xC0F0520FCFD4D635ull);
+  CHECK(ordered == 0x6C3A916431163261ull);
 }

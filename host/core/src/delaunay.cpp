@@ -4,12 +4,14 @@
 //    x: the F4 records), sorted; equal (x, y) are then adjacent and all but
 //    the first dropped.
 // 2. The bounding box is cut into square cells of about kPointsPerCell
-//    points; the cells are ranked as the leaves of a k-d tree over them
-//    (each node split across its longer side at the middle cell) and the
-//    points placed cell by cell in that order by a counting sort, within a
-//    cell row by row and right to left in a row. Every node of the tree is
-//    then a contiguous run of points.
-// 3. Inside a cell the run is halved recursively (down to 2 or 3 points)
+//    points on average, and a k-d tree built over them: each node split
+//    across its longer side at the middle cell, until it holds at most
+//    kLeafPoints points (counted on a summed-count table) or one cell.
+//    Dense regions thus end in small leaves and sparse ones in large. The
+//    points are placed leaf by leaf in the tree's order by a counting sort,
+//    within a leaf row by row and right to left in a row. Every node of the
+//    tree is then a contiguous run of points.
+// 3. Inside a leaf the run is halved recursively (down to 2 or 3 points)
 //    and the halves, separated in the (y, -x) order, merged; up the tree
 //    each node merges its two children across the node's split line. A
 //    merge is Guibas and Stolfi's: the lower common tangent, then the
@@ -130,20 +132,22 @@ struct Piece {
   int e[4] = {-1, -1, -1, -1};
 };
 
-// Points per cell of the first level (step 2). H3 instructions (callgrind,
-// bench/host_callgrind.sh) on the synthetic 1242x375 frame (41k points) /
-// Aloe half (24k) at 4, 8, 16, 32: 59.6 / 35.1, 59.1 / 35.1, 61.4 / 36.5,
-// 64.9 / 38.7 M.
-constexpr int kPointsPerCell = 8;
+// Points per cell on average (step 2), and the most points a node of the
+// cell tree holds as a leaf: dense regions end in small leaves, sparse ones
+// in large. Measured on the KITTI-like sets of elas-bench-delaunay --sweep
+// (docs/delaunay.md): 3, 4 or 6 per cell with leaves of 8..20 points all run
+// within 2 % of each other and 2-3 % faster than the uniform cells of 8
+// points each that were the leaves before 2026-12-25.
+constexpr int kPointsPerCell = 4;
+constexpr int kLeafPoints = 12;
 
 // Buffers kept from call to call (one set per thread): no allocation or
 // page faults per frame once they have grown.
 struct Workspace {
   std::vector<std::uint64_t> key;
   std::vector<XY> p, q;
-  std::vector<int> orig, id, at, rank, start, next, col_cell, row_cell, from_smaller;
+  std::vector<int> orig, id, at, rank, start, next, sat, col_cell, row_cell;
   std::vector<HalfEdge> h;
-  std::vector<char> outer;
   std::vector<Triangle> tris;
 };
 
@@ -162,6 +166,14 @@ class Triangulator {
   int lnext(int e) const { return h_[e ^ 1].oprev; }  // the next edge of the left face
   XY at(int e) const { return h_[e].at; }
   int slots() const { return used_; }
+  // Points the outer face's half-edge e at a sentinel edge (the first slot
+  // pair not in use) whose twin's org is 0, so that e's "third vertex" is 0:
+  // the triangle read at e is then never counted. The rings are no longer
+  // valid after this: only for the extraction.
+  void seal_outer(int e) {
+    h_[used_ + 1].org = 0;
+    h_[e].onext = used_;
+  }
   long long incircle_tests() const { return incircle_tests_; }
   long long deleted() const { return deleted_; }
 
@@ -419,15 +431,18 @@ class Triangulator {
         }
       }
     }
-    int best[4] = {0, 0, 0, 0};
+    // The run is in the (y, -x) order: its first and last points are the
+    // extremes in that order.
+    int xmin = 0, xmax = 0;
     for (int i = 1; i < n; ++i) {
-      const XY v = q_[lo + i];
-      best[kXMin] = x_key(v) < x_key(q_[lo + best[kXMin]]) ? i : best[kXMin];
-      best[kXMax] = x_key(v) > x_key(q_[lo + best[kXMax]]) ? i : best[kXMax];
-      best[kYMin] = y_key(v) < y_key(q_[lo + best[kYMin]]) ? i : best[kYMin];
-      best[kYMax] = y_key(v) > y_key(q_[lo + best[kYMax]]) ? i : best[kYMax];
+      const std::int32_t k = x_key(q_[lo + i]);
+      xmin = k < x_key(q_[lo + xmin]) ? i : xmin;
+      xmax = k > x_key(q_[lo + xmax]) ? i : xmax;
     }
-    for (int k = 0; k < 4; ++k) s.e[k] = ccw[best[k]];
+    s.e[kXMin] = ccw[xmin];
+    s.e[kXMax] = ccw[xmax];
+    s.e[kYMin] = ccw[0];
+    s.e[kYMax] = ccw[n - 1];
     return s;
   }
 
@@ -439,28 +454,40 @@ class Triangulator {
 };
 
 // The k-d tree over the cells [cx0, cx1) x [cy0, cy1), each node split
-// across its longer side at the middle cell: ranks the cells in leaf order
-// (number_cells) or triangulates them in that order (solve).
+// across its longer side at the middle cell, and a node with at most
+// kLeafPoints points (or a single cell) a leaf: ranks the leaves in tree
+// order, every cell with its leaf's rank (number_leaves), or triangulates
+// the leaves in that order (solve). sat: the cells' point counts summed
+// over [0, cx) x [0, cy), (gw + 1) per row.
 class CellTree {
  public:
-  CellTree(std::vector<int>& rank, const std::vector<int>& start, int gw) : rank_(rank), start_(start), gw_(gw) {}
+  CellTree(std::vector<int>& rank, std::vector<int>& start, const std::vector<int>& sat, int gw)
+      : rank_(rank), start_(start), sat_(sat), gw_(gw) {}
 
-  void number_cells(int cx0, int cx1, int cy0, int cy1) {
-    if (cx1 - cx0 == 1 && cy1 - cy0 == 1) {
-      rank_[static_cast<std::size_t>(cy0) * gw_ + cx0] = next_++;
+  int leaves() const { return next_; }
+
+  // Also start[r + 1]: leaf r's point count.
+  void number_leaves(int cx0, int cx1, int cy0, int cy1) {
+    int count;
+    if (leaf(cx0, cx1, cy0, cy1, count)) {
+      const int r = next_++;
+      start_[static_cast<std::size_t>(r) + 1] = count;
+      for (int cy = cy0; cy < cy1; ++cy)
+        for (int cx = cx0; cx < cx1; ++cx) rank_[static_cast<std::size_t>(cy) * gw_ + cx] = r;
     } else if (cx1 - cx0 >= cy1 - cy0) {
       const int cm = (cx0 + cx1) / 2;
-      number_cells(cx0, cm, cy0, cy1);
-      number_cells(cm, cx1, cy0, cy1);
+      number_leaves(cx0, cm, cy0, cy1);
+      number_leaves(cm, cx1, cy0, cy1);
     } else {
       const int cm = (cy0 + cy1) / 2;
-      number_cells(cx0, cx1, cy0, cm);
-      number_cells(cx0, cx1, cm, cy1);
+      number_leaves(cx0, cx1, cy0, cm);
+      number_leaves(cx0, cx1, cm, cy1);
     }
   }
 
   Piece solve(Triangulator& t, int cx0, int cx1, int cy0, int cy1) {
-    if (cx1 - cx0 == 1 && cy1 - cy0 == 1) {
+    int count;
+    if (leaf(cx0, cx1, cy0, cy1, count)) {
       const int r = rank_[static_cast<std::size_t>(cy0) * gw_ + cx0];
       return t.run(start_[r], start_[r + 1]);
     }
@@ -477,8 +504,16 @@ class CellTree {
   }
 
  private:
+  bool leaf(int cx0, int cx1, int cy0, int cy1, int& count) const {
+    const int w = gw_ + 1;
+    count = sat_[static_cast<std::size_t>(cy1) * w + cx1] - sat_[static_cast<std::size_t>(cy0) * w + cx1] -
+                      sat_[static_cast<std::size_t>(cy1) * w + cx0] + sat_[static_cast<std::size_t>(cy0) * w + cx0];
+    return count <= kLeafPoints || (cx1 - cx0 == 1 && cy1 - cy0 == 1);
+  }
+
   std::vector<int>& rank_;
-  const std::vector<int>& start_;
+  std::vector<int>& start_;
+  const std::vector<int>& sat_;
   int gw_, next_ = 0;
 };
 
@@ -534,14 +569,16 @@ void delaunay_reserve(std::size_t points, int width, int height) {
   for (auto* v : {&ws.orig, &ws.id, &ws.at}) grow(*v, points);
   // Cells of about kPointsPerCell points: at most one per point, or per pixel
   // of a small frame.
-  const std::size_t cells = std::min(points, static_cast<std::size_t>(std::max(width, 1)) * std::max(height, 1)) + 1;
+  const int w = std::max(width, 1), h = std::max(height, 1);
+  const std::size_t cells = std::min(points, static_cast<std::size_t>(w) * h) + 1;
   for (auto* v : {&ws.rank, &ws.start, &ws.next}) grow(*v, cells + 1);
-  grow(ws.col_cell, static_cast<std::size_t>(std::max(width, 1)));
-  grow(ws.row_cell, static_cast<std::size_t>(std::max(height, 1)));
-  grow(ws.from_smaller, slots / 2);
+  // The summed counts: a row and a column more than the cells' grid, which
+  // is at most the frame's.
+  grow(ws.sat, cells + static_cast<std::size_t>(w) + h + 2);
+  grow(ws.col_cell, static_cast<std::size_t>(w));
+  grow(ws.row_cell, static_cast<std::size_t>(h));
   grow(ws.h, slots);
-  grow(ws.outer, slots);
-  grow(ws.tris, 2 * points);
+  grow(ws.tris, 2 * points + 1);
 }
 
 void delaunay_triangulate(const std::vector<SupportPoint>& pts, std::vector<Triangle>& out, DelaunayStats* stats) {
@@ -607,29 +644,43 @@ void delaunay_triangulate(const std::vector<SupportPoint>& pts, std::vector<Tria
   const std::size_t cells = static_cast<std::size_t>(gw) * gh;
   std::vector<int>& rank = ws.rank;
   std::vector<int>& start = ws.start;
-  rank.resize(cells);
-  start.assign(cells + 1, 0);
-  CellTree tree(rank, start, gw);
-  tree.number_cells(0, gw, 0, gh);
-  // Counting sort by cell rank; within a cell rows in order, each row right
-  // to left (the (y, -x) order).
+  std::vector<int>& sat = ws.sat;
   std::vector<int>& at = ws.at;
   at.resize(m);
+  rank.assign(cells, 0);
   const int* col_cell = ws.col_cell.data() - min_x;
   for (int i = 0; i < m; ++i) {
-    const int r = rank[static_cast<std::size_t>(ws.row_cell[p[i].y - min_y]) * gw + col_cell[p[i].x]];
-    at[i] = r;
-    ++start[r + 1];
+    const int c = ws.row_cell[p[i].y - min_y] * gw + col_cell[p[i].x];
+    at[i] = c;
+    ++rank[c];
   }
-  for (std::size_t c = 0; c < cells; ++c) start[c + 1] += start[c];
-  ws.next.assign(start.begin(), start.end() - 1);
+  // Summed counts, then the leaves ranked (rank[] reused: it held the counts).
+  sat.assign(static_cast<std::size_t>(gw + 1) * (gh + 1), 0);
+  for (int cy = 0; cy < gh; ++cy) {
+    int row = 0;
+    const int* s0 = sat.data() + static_cast<std::size_t>(cy) * (gw + 1);
+    int* s1 = sat.data() + static_cast<std::size_t>(cy + 1) * (gw + 1);
+    for (int cx = 0; cx < gw; ++cx) {
+      row += rank[static_cast<std::size_t>(cy) * gw + cx];
+      s1[cx + 1] = s0[cx + 1] + row;
+    }
+  }
+  start.resize(cells + 1);
+  start[0] = 0;
+  CellTree tree(rank, start, sat, gw);
+  tree.number_leaves(0, gw, 0, gh);
+  // Counting sort by leaf rank; within a leaf rows in order, each row right
+  // to left (the (y, -x) order).
+  const int leaves = tree.leaves();
+  for (int r = 0; r < leaves; ++r) start[r + 1] += start[r];
+  ws.next.assign(start.begin(), start.begin() + leaves);
   ws.q.resize(m);
   ws.id.resize(m);
   for (int i = 0; i < m;) {
     int j = i + 1;
     while (j < m && p[j].y == p[i].y) ++j;
     for (int k = j - 1; k >= i; --k) {
-      const int pos = ws.next[at[k]]++;
+      const int pos = ws.next[rank[at[k]]]++;
       ws.q[pos] = p[k];
       ws.id[pos] = orig[k];
     }
@@ -640,15 +691,14 @@ void delaunay_triangulate(const std::vector<SupportPoint>& pts, std::vector<Tria
   const Piece all = tree.solve(tri, 0, gw, 0, gh);
 
   // The outer face, walked from the hull edge out of the first vertex in
-  // (x, y) order (outer face on its right, so on the left of its twin).
-  std::vector<char>& outer = ws.outer;
-  outer.assign(tri.slots(), 0);
+  // (x, y) order (outer face on its right, so on the left of its twin), each
+  // of its half-edges sealed for the extraction below.
   {
     const int e0 = all.e[kXMin] ^ 1;
     int e = e0, corners = 0;
     do {
-      outer[e] = 1;
       const int nx = tri.lnext(e);
+      tri.seal_outer(e);
       corners += orient(tri.at(e), tri.at(e ^ 1), tri.at(nx ^ 1)) != 0;
       e = nx;
     } while (e != e0);
@@ -656,30 +706,22 @@ void delaunay_triangulate(const std::vector<SupportPoint>& pts, std::vector<Tria
   }
   // Every inner face is a triangle: the left face of e is (org(e),
   // dest(e), dest(onext(e))). It is written once, at the half-edge from its
-  // smallest vertex. First the half-edge from the smaller end of every live
-  // edge whose left face is inner (a sequential pass), then for those only
-  // the third vertex (a load from elsewhere in the edge store): half the
-  // scattered loads of testing every half-edge. No branch on the tests
-  // (their outcome is random).
-  std::vector<int>& from_smaller = ws.from_smaller;
-  from_smaller.resize(static_cast<std::size_t>(tri.slots() / 2));
-  int edges = 0;
-  for (int e = 0; e < tri.slots(); e += 2) {
-    const int a = tri.org(e), b = tri.org(e + 1);
-    const int f = e | static_cast<int>(b < a);
-    from_smaller[edges] = f;
-    edges += (a >= 0) & !outer[f];
-  }
-  // Written into a scratch buffer and copied: resizing out itself would
-  // zero 2m triangles first on every call.
+  // smallest vertex. One sequential pass over the edges: the half-edge from
+  // the smaller end of each, and its third vertex (a load from elsewhere in
+  // the edge store), counted when the triangle starts at its smallest
+  // vertex. A deleted edge has org -1 and a sealed outer half-edge third
+  // vertex 0, so that one unsigned comparison drops both. No branch on the
+  // tests (their outcome is random). Written into a scratch buffer and
+  // copied: resizing out itself would zero 2m triangles first on every call.
   std::vector<Triangle>& tris = ws.tris;
-  grow(tris, 2 * static_cast<std::size_t>(m));  // 2m - 2 - h triangles, and a slot to spare
+  grow(tris, 2 * static_cast<std::size_t>(m) + 1);  // 2m - 2 - h triangles, and slots to spare
   int count = 0;
-  for (int i = 0; i < edges; ++i) {
-    const int f = from_smaller[i];
-    const int a = tri.org(f), c = tri.org(tri.onext(f) ^ 1);
-    tris[count] = {a, tri.org(f ^ 1), c};
-    count += a < c;
+  for (int e = 0; e < tri.slots(); e += 2) {
+    const int a0 = tri.org(e), b0 = tri.org(e + 1);
+    const int f = e | static_cast<int>(b0 < a0);
+    const int a = tri.org(f), b = tri.org(f ^ 1), c = tri.org(tri.onext(f) ^ 1);
+    tris[count] = {a, b, c};
+    count += static_cast<unsigned>(a) < static_cast<unsigned>(c);
   }
   out.assign(tris.begin(), tris.begin() + count);
   st.triangles = count;
