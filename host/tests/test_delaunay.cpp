@@ -483,6 +483,23 @@ TEST_CASE("the output-vector overload replaces the vector's contents", "[delauna
   delaunay_triangulate({{1, 1, 0}, {2, 2, 0}, {3, 3, 0}}, out, &st);
   CHECK(out.empty());
   CHECK(st.degenerate);
+  // Grows again from a small result; then the same size reuses the storage.
+  delaunay_triangulate(small, out);
+  delaunay_triangulate(big, out);
+  CHECK(out == delaunay_triangulate(big));
+  const Triangle* storage = out.data();
+  delaunay_triangulate(big, out);
+  CHECK(out.data() == storage);
+  CHECK(out == delaunay_triangulate(big));
+  // Fewer than 3 distinct points, and a point out of range: empty, nothing
+  // left of the call before.
+  delaunay_triangulate({{4, 4, 0}, {4, 4, 1}, {9, 2, 0}}, out, &st);
+  CHECK(out.empty());
+  CHECK(st.degenerate);
+  delaunay_triangulate(big, out);
+  REQUIRE_FALSE(out.empty());
+  CHECK_THROWS_AS(delaunay_triangulate({{0, 0, 0}, {kDelaunayMaxCoord + 1, 0, 0}, {0, 5, 0}}, out), std::invalid_argument);
+  CHECK(out.empty());
 }
 
 TEST_CASE("delaunay_reserve and prior_reserve change no result", "[delaunay][prior]") {

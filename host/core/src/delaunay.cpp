@@ -148,7 +148,6 @@ struct Workspace {
   std::vector<XY> p, q;
   std::vector<int> orig, id, at, rank, start, next, sat, col_cell, row_cell;
   std::vector<HalfEdge> h;
-  std::vector<Triangle> tris;
 };
 
 class Triangulator {
@@ -578,14 +577,15 @@ void delaunay_reserve(std::size_t points, int width, int height) {
   grow(ws.col_cell, static_cast<std::size_t>(w));
   grow(ws.row_cell, static_cast<std::size_t>(h));
   grow(ws.h, slots);
-  grow(ws.tris, 2 * points + 1);
 }
 
 void delaunay_triangulate(const std::vector<SupportPoint>& pts, std::vector<Triangle>& out, DelaunayStats* stats) {
   Workspace& ws = workspace();
   DelaunayStats st;
   st.input_points = static_cast<int>(pts.size());
-  out.clear();
+  // out keeps its size from the last call until the triangles are written
+  // (so that growing it zeroes only what the last call did not hold); every
+  // early exit empties it.
 
   // Distinct points in raster order (p) and their input indices (orig):
   // the first occurrence of each (x, y) in input order.
@@ -610,8 +610,10 @@ void delaunay_triangulate(const std::vector<SupportPoint>& pts, std::vector<Tria
   for (std::size_t i = 0; i < n; ++i) {
     const SupportPoint& q = pts[i];
     if (static_cast<unsigned>(q.x) > static_cast<unsigned>(kDelaunayMaxCoord) ||
-        static_cast<unsigned>(q.y) > static_cast<unsigned>(kDelaunayMaxCoord))
+        static_cast<unsigned>(q.y) > static_cast<unsigned>(kDelaunayMaxCoord)) {
+      out.clear();
       bad_point(i, q);
+    }
     if (i > 0) raster &= (pts[i - 1].y < q.y) | ((pts[i - 1].y == q.y) & (pts[i - 1].x <= q.x));
     keep(static_cast<int>(i));
   }
@@ -629,6 +631,7 @@ void delaunay_triangulate(const std::vector<SupportPoint>& pts, std::vector<Tria
   st.duplicates = static_cast<int>(n) - m;
   if (m < 3) {
     st.degenerate = true;
+    out.clear();
     if (stats) *stats = st;
     return;
   }
@@ -711,10 +714,11 @@ void delaunay_triangulate(const std::vector<SupportPoint>& pts, std::vector<Tria
   // the edge store), counted when the triangle starts at its smallest
   // vertex. A deleted edge has org -1 and a sealed outer half-edge third
   // vertex 0, so that one unsigned comparison drops both. No branch on the
-  // tests (their outcome is random). Written into a scratch buffer and
-  // copied: resizing out itself would zero 2m triangles first on every call.
-  std::vector<Triangle>& tris = ws.tris;
-  grow(tris, 2 * static_cast<std::size_t>(m) + 1);  // 2m - 2 - h triangles, and slots to spare
+  // tests (their outcome is random). Written into out directly, then cut to
+  // the count: 2m - 2 - h triangles with h >= 3 hull points, and every slot
+  // written at most one past the count, so 2m suffice.
+  out.resize(2 * static_cast<std::size_t>(m));
+  Triangle* tris = out.data();
   int count = 0;
   for (int e = 0; e < tri.slots(); e += 2) {
     const int a0 = tri.org(e), b0 = tri.org(e + 1);
@@ -723,7 +727,7 @@ void delaunay_triangulate(const std::vector<SupportPoint>& pts, std::vector<Tria
     tris[count] = {a, b, c};
     count += static_cast<unsigned>(a) < static_cast<unsigned>(c);
   }
-  out.assign(tris.begin(), tris.begin() + count);
+  out.resize(count);
   st.triangles = count;
   st.degenerate = count == 0;
   if (st.degenerate) st.hull_vertices = 0;

@@ -43,7 +43,9 @@ std::int64_t incircle(const SupportPoint& a, const SupportPoint& b, const Suppor
 // Scratch memory is kept per thread between calls.
 std::vector<Triangle> delaunay_triangulate(const std::vector<SupportPoint>& pts, DelaunayStats* stats = nullptr);
 // The same into a caller's vector (its capacity is reused: no allocation
-// per frame once it has grown).
+// per frame once it has room for 2n triangles, which the call uses while it
+// runs; n = the distinct points). Empty on return when degenerate or on a
+// throw.
 void delaunay_triangulate(const std::vector<SupportPoint>& pts, std::vector<Triangle>& out,
                           DelaunayStats* stats = nullptr);
 // Grows the calling thread's scratch memory for sets of up to `points`
